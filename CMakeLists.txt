@@ -1,0 +1,183 @@
+cmake_minimum_required(VERSION 3.16)
+project(adaptive_bt CXX)
+
+# Two ways to build this package:
+# - normal (make build): a catkin package with the ROS layers, plugins and rostests;
+# - ROS-free (make test-asan, make fuzz): only core/ (and later sim/) with their unit tests,
+#   so sanitizer and fuzzing builds do not drag ROS's own leaks and flags in.
+option(ADAPTIVE_BT_ROS_FREE_ONLY "Build only the ROS-free libraries and their unit tests" OFF)
+option(ADAPTIVE_BT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(ADAPTIVE_BT_BENCH "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(tinyxml2 REQUIRED)
+
+if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+  find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest)
+  catkin_package(
+    INCLUDE_DIRS core/include plugins/include
+    LIBRARIES adaptive_bt_core adaptive_bt_plugins
+    CATKIN_DEPENDS roscpp pluginlib)
+  set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+else()
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/libexec)
+  set(ABT_BIN_DIR ${CMAKE_BINARY_DIR}/libexec)
+endif()
+
+#--------------------------------------------------------------------------------------- core
+add_library(adaptive_bt_core
+  core/src/basic_types.cpp
+  core/src/blackboard.cpp
+  core/src/builtin_nodes.cpp
+  core/src/clock.cpp
+  core/src/factory.cpp
+  core/src/script.cpp
+  core/src/test_leaves.cpp
+  core/src/tree.cpp
+  core/src/tree_node.cpp
+  core/src/xml_document.cpp)
+target_include_directories(adaptive_bt_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(adaptive_bt_core PRIVATE tinyxml2::tinyxml2)
+
+#------------------------------------------------------------------------------- ROS layers
+if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+  include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+  add_library(adaptive_bt_plugins plugins/src/plugin_loader.cpp plugins/src/test_leaves_library.cpp)
+  target_include_directories(adaptive_bt_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
+  target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_core ${catkin_LIBRARIES})
+
+  add_executable(bt_run tools/bt_run.cpp)
+  target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
+  target_link_libraries(bt_run adaptive_bt_plugins)
+else()
+  add_executable(bt_run tools/bt_run.cpp)
+  target_link_libraries(bt_run adaptive_bt_core)
+endif()
+
+# build/bin/<tool>: runnable without sourcing anything. The wrapper puts this package's
+# source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
+# (plugin libraries), ahead of whatever the caller already has.
+set(ABT_TOOLS bt_run)
+foreach(tool ${ABT_TOOLS})
+  set(ABT_TOOL_NAME ${tool})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_wrapper.sh.in ${CMAKE_BINARY_DIR}/bin/${tool} @ONLY
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+endforeach()
+
+#------------------------------------------------------------------------------------- tests
+if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  set(ABT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
+  set(ABT_BENCH_TREES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/design/bench_trees)
+
+  # A unit test without a ROS master: a plain gtest under ctest, in both build kinds.
+  function(abt_add_unit_test name)
+    if(ADAPTIVE_BT_ROS_FREE_ONLY)
+      add_executable(${name} ${ARGN})
+      add_test(NAME ${name} COMMAND ${name})
+    else()
+      catkin_add_gtest(${name} ${ARGN})
+    endif()
+    target_link_libraries(${name} adaptive_bt_core GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${name} PRIVATE
+      ABT_TEST_DATA_DIR="${ABT_TEST_DATA_DIR}"
+      ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endfunction()
+
+  abt_add_unit_test(any_test test/unit/any_test.cpp)
+  abt_add_unit_test(blackboard_test test/unit/blackboard_test.cpp)
+  abt_add_unit_test(script_test test/unit/script_test.cpp)
+  abt_add_unit_test(control_nodes_test test/unit/control_nodes_test.cpp)
+  abt_add_unit_test(decorator_nodes_test test/unit/decorator_nodes_test.cpp)
+  abt_add_unit_test(action_nodes_test test/unit/action_nodes_test.cpp)
+  abt_add_unit_test(semantics_examples_test test/unit/semantics_examples_test.cpp)
+  abt_add_unit_test(loader_test test/unit/loader_test.cpp)
+  abt_add_unit_test(ports_test test/unit/ports_test.cpp)
+  abt_add_unit_test(random_tree_test test/unit/random_tree_test.cpp)
+  abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)
+  target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
+
+  # bt_run against its command-line contract (runs the built tool through its wrapper).
+  add_test(NAME bt_run_cli_test
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_cli_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/cli)
+
+  if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+    # An integrator's package, built on its own against our devel space (the core is not
+    # rebuilt), then loaded by name through pluginlib.
+    set(ABT_TEST_PLUGINS_BUILD ${CMAKE_BINARY_DIR}/test_plugins_build)
+    add_test(NAME build_test_plugin_package
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins/build_package.sh
+              ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins ${ABT_TEST_PLUGINS_BUILD} ${CATKIN_DEVEL_PREFIX})
+    set_tests_properties(build_test_plugin_package PROPERTIES FIXTURES_SETUP test_plugins TIMEOUT 600)
+
+    catkin_add_gtest(plugin_loading_test test/unit/plugin_loading_test.cpp)
+    target_link_libraries(plugin_loading_test adaptive_bt_plugins GTest::gtest GTest::gtest_main)
+    set(ABT_PLUGIN_ENV
+      "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins:${CMAKE_CURRENT_SOURCE_DIR}"
+      "CMAKE_PREFIX_PATH=${ABT_TEST_PLUGINS_BUILD}/devel:${CATKIN_DEVEL_PREFIX}"
+      "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
+    set_tests_properties(_ctest_adaptive_bt_gtest_plugin_loading_test PROPERTIES
+      FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+
+    add_test(NAME bt_run_plugins_test
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_plugins_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
+              ${CMAKE_CURRENT_SOURCE_DIR}/test/cli)
+    set_tests_properties(bt_run_plugins_test PROPERTIES
+      FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+
+    # A rostest: the node library loaded by a ROS node under a master.
+    add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
+    target_link_libraries(plugin_rostest adaptive_bt_plugins GTest::gtest)
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_plugin_loading.test PROPERTIES
+      FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+  endif()
+endif()
+
+#-------------------------------------------------------------------------------- benchmarks
+if(ADAPTIVE_BT_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_engine bench/bench_engine.cpp)
+    target_link_libraries(bench_engine adaptive_bt_core benchmark::benchmark)
+    set_target_properties(bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    target_compile_definitions(bench_engine PRIVATE
+      ABT_BENCH_TREES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/design/bench_trees")
+  endif()
+endif()
+
+#--------------------------------------------------------------------------------------- fuzz
+if(ADAPTIVE_BT_FUZZ)
+  foreach(target fuzz_xml_loader fuzz_script_parser)
+    add_executable(${target} test/fuzz/${target}.cpp)
+    target_link_libraries(${target} adaptive_bt_core)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  endforeach()
+endif()
+
+#------------------------------------------------------------------------------------ install
+if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+  install(TARGETS adaptive_bt_core adaptive_bt_plugins
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+  install(TARGETS bt_run RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY core/include/ plugins/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>adaptive_bt</name>
+  <version>0.1.0</version>
+  <description>
+    Adaptive behavior trees for effort-sensitive manipulation (Cloete, Merkt, Havoutis,
+    "Adaptive Manipulation using Behavior Trees"): a behavior-tree engine with
+    BehaviorTree.CPP 4.10 semantics, strategy selection from experience, a condition monitor,
+    and a physically grounded simulation of a Unitree Z1 on a quadruped base.
+  </description>
+  <maintainer email="dev@adaptive-bt.local">adaptive_bt developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>pluginlib</depend>
+  <build_depend>tinyxml2</build_depend>
+  <exec_depend>tinyxml2</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+    <adaptive_bt plugin="${prefix}/plugin_description.xml"/>
+  </export>
+</package>

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/node_library.h"
+
+namespace adaptive_bt
+{
+/// Loads adaptive_bt plugins by lookup name through pluginlib.
+///
+/// pluginlib finds plugin packages through rospack: ROS_PACKAGE_PATH must contain the
+/// package (for its plugin XML) and CMAKE_PREFIX_PATH its devel or install space (for the
+/// library). The wrappers in build/bin set both for this package.
+///
+/// The loader must outlive everything created from the libraries it loaded: keep it alive
+/// longer than the factory and the trees (NodeFactory::addKeepAlive does that for you).
+class PluginLoader
+{
+public:
+  PluginLoader();
+  ~PluginLoader();
+  PluginLoader(const PluginLoader&) = delete;
+  PluginLoader& operator=(const PluginLoader&) = delete;
+
+  /// Loads node library `lookup_name` and registers its nodes into `factory`. Throws
+  /// RuntimeError naming the library and listing the declared ones when it cannot be loaded.
+  void loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory);
+
+  /// Lookup names of every declared node library.
+  std::vector<std::string> declaredNodeLibraries() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace adaptive_bt
