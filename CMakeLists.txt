@@ -127,9 +127,13 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
 
     catkin_add_gtest(plugin_loading_test test/unit/plugin_loading_test.cpp)
     target_link_libraries(plugin_loading_test adaptive_bt_plugins GTest::gtest GTest::gtest_main)
+    # catkin's test wrapper resets ROS_PACKAGE_PATH and CMAKE_PREFIX_PATH from the devel space,
+    # so the test package is passed in ABT_TEST_* variables that the tests prepend themselves.
     set(ABT_PLUGIN_ENV
       "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins:${CMAKE_CURRENT_SOURCE_DIR}"
       "CMAKE_PREFIX_PATH=${ABT_TEST_PLUGINS_BUILD}/devel:${CATKIN_DEVEL_PREFIX}"
+      "ABT_TEST_ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins"
+      "ABT_TEST_CMAKE_PREFIX_PATH=${ABT_TEST_PLUGINS_BUILD}/devel"
       "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
     set_tests_properties(_ctest_adaptive_bt_gtest_plugin_loading_test PROPERTIES
       FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")

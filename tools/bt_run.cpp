@@ -176,7 +176,8 @@ Options parseArgs(int argc, char** argv)
       o.bench_load = parsePositive(next("a number of loads"), "--bench-load");
     else if (a == "--plugins")
     {
-      for (StringView p : splitString(next("a comma-separated list of lookup names"), ','))
+      const std::string list = next("a comma-separated list of lookup names");
+      for (StringView p : splitString(list, ','))
         if (!trim(p).empty())
           o.plugins.emplace_back(trim(p));
     }
@@ -402,13 +403,18 @@ int main(int argc, char** argv)
   }
   catch (const LoadError& ex)
   {
+    if (options.trace)
+      std::cout << "EXCEPTION: " << ex.what() << " | events: " << recorder.take() << std::endl;
     std::cerr << "bt_run: " << ex.what() << std::endl;
     return kExitUsage;
   }
   catch (const std::exception& ex)
   {
+    if (options.trace)
+      std::cout << "EXCEPTION: " << ex.what() << " | events: " << recorder.take() << std::endl;
     std::cerr << "bt_run: " << ex.what() << std::endl;
-    return options.bench_ticks > 0 ? kExitTickError : kExitUsage;
+    // A benchmark tick that throws is a tick error; anything else here is a load problem.
+    return options.bench_ticks > 0 && dynamic_cast<const NodeExecutionError*>(&ex) ? kExitTickError : kExitUsage;
   }
   return run(factory, recorder, options);
 }

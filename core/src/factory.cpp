@@ -56,6 +56,13 @@ std::string joinNames(const std::vector<std::string>& names)
 
 std::string readFile(const std::string& path)
 {
+  // Tree files are small text files: refuse devices, folders and anything huge outright.
+  constexpr std::uintmax_t kMaxTreeFileBytes = 16u << 20;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw LoadError(path, 0, fs::exists(path, ec) ? "not a regular file" : "the file does not exist");
+  if (fs::file_size(path, ec) > kMaxTreeFileBytes)
+    throw LoadError(path, 0, "the file is larger than 16 MiB; a tree file is expected");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw LoadError(path, 0, "cannot open the file: " + std::string(std::strerror(errno)));
@@ -125,8 +132,8 @@ std::vector<std::string> closeMatches(StringView word, const std::vector<std::st
     std::string lower_c = c;
     std::transform(lower_c.begin(), lower_c.end(), lower_c.begin(), ::tolower);
     const size_t d = editDistance(word, c);
-    const bool contains =
-        lower_word.size() >= 3 && (lower_c.find(lower_word) != std::string::npos || lower_word.find(lower_c) != std::string::npos);
+    const bool contains = lower_word.size() >= 3 && lower_c.size() >= 3 &&
+                          (lower_c.find(lower_word) != std::string::npos || lower_word.find(lower_c) != std::string::npos);
     if (d <= limit || contains)
       scored.emplace_back(contains ? std::min(d, limit) : d, c);
   }
@@ -510,6 +517,14 @@ private:
       {
         if (name == "ID" || name == "name")
           continue;
+        if (name.front() != '_')
+        {
+          // A port remapping: the name must be usable as a blackboard key.
+          if (!std::isalpha(static_cast<unsigned char>(name.front())))
+            throw LoadError(file, e.line, "<SubTree ID=\"" + *id + "\">: '" + name +
+                                              "' is not a valid port name (it must start with a letter)");
+          continue;
+        }
         if (name == "_autoremap")
         {
           try

@@ -1,0 +1,106 @@
+# adaptive_bt — one-command set-up, build and test on Debian 12.
+#   make run    set up, build, run the demo
+#   make test   set up, build, run every test (ctest)
+# See README.md for the other targets.
+
+SHELL := /bin/bash
+# Debian's python3 must come first: a pyenv/conda python3 breaks catkin and pluginlib's cmake.
+export PATH := /usr/bin:/bin:$(PATH)
+# Keep ROS's logs, rospack cache and rostest results inside the build tree.
+export ROS_HOME := $(CURDIR)/build/ros_home
+export ROS_LANG_DISABLE := genlisp:geneus:gennodejs
+
+BUILD_DIR := build
+ASAN_DIR := build-asan
+FUZZ_DIR := build-fuzz
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+FUZZ_SECONDS ?= 60
+BENCH_CPU ?= 1
+
+# Every Debian package the project needs (build, tests, benchmarks, fuzzing, formatting).
+DEB_PACKAGES := \
+  build-essential cmake g++ make python3 \
+  catkin libroscpp-dev pluginlib-dev librostest-dev python3-rostest rosout rosbash \
+  libtinyxml2-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  clang libclang-rt-14-dev clang-format util-linux
+
+SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
+
+.PHONY: all setup build test test-asan bench fuzz run format clean
+
+all: build
+
+setup: $(SETUP_STAMP)
+
+# Installs what is missing with apt-get (as root, or through sudo); runs apt-get update first
+# when a needed package has no install candidate (a fresh machine has empty package lists).
+$(SETUP_STAMP):
+	@set -e; \
+	missing=""; \
+	for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' "$$p" 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO="sudo"; \
+	  echo "setup: installing:$$missing"; \
+	  need_update=0; \
+	  for p in $$missing; do \
+	    cand=$$(apt-cache policy "$$p" 2>/dev/null | awk '/Candidate:/ {print $$2}'); \
+	    if [ -z "$$cand" ] || [ "$$cand" = "(none)" ]; then need_update=1; fi; \
+	  done; \
+	  if [ $$need_update -eq 1 ]; then $$SUDO apt-get update -q; fi; \
+	  $$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+	else \
+	  echo "setup: all $(words $(DEB_PACKAGES)) Debian packages are installed"; \
+	fi
+	@mkdir -p $(BUILD_DIR) && touch $@
+
+$(BUILD_DIR)/Makefile: CMakeLists.txt | $(SETUP_STAMP)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3
+
+build: $(SETUP_STAMP) $(BUILD_DIR)/Makefile
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target tests
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+# ROS-free libraries and their unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-asan: $(SETUP_STAMP)
+	cmake -S . -B $(ASAN_DIR) -DADAPTIVE_BT_ROS_FREE_ONLY=ON -DADAPTIVE_BT_BENCH=OFF -DCMAKE_BUILD_TYPE=Debug \
+	  -DCMAKE_CXX_FLAGS="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+	cmake --build $(ASAN_DIR) -j$(JOBS)
+	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
+
+# Benchmarks pinned to one core; figures go to docs/performance.md by hand.
+bench: build
+	@for t in flat_sequence_100 reactive_10_conditions; do \
+	  printf "%-28s " "$$t"; taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bt_run --bench-ticks 100000 ../shared/design/bench_trees/$$t.xml; \
+	done
+	@printf "%-28s " "hierarchical_1000"; taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bt_run --bench-load 200 ../shared/design/bench_trees/hierarchical_1000.xml
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_engine --benchmark_min_time=0.2
+
+# libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
+# build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.
+fuzz: $(SETUP_STAMP)
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DADAPTIVE_BT_ROS_FREE_ONLY=ON -DADAPTIVE_BT_FUZZ=ON \
+	  -DADAPTIVE_BT_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_xml_loader fuzz_script_parser
+	@mkdir -p $(FUZZ_DIR)/artifacts $(FUZZ_DIR)/corpus/xml $(FUZZ_DIR)/corpus/script
+	$(FUZZ_DIR)/fuzz/fuzz_xml_loader -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
+	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/xml.dict $(FUZZ_DIR)/corpus/xml test/fuzz/xml_loader_corpus
+	$(FUZZ_DIR)/fuzz/fuzz_script_parser -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=1024 \
+	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/script.dict $(FUZZ_DIR)/corpus/script test/fuzz/script_parser_corpus
+
+run: build
+	@echo "== adaptive_bt demo: the simulator is not built yet, so this runs an example tree with bt_run =="
+	$(BUILD_DIR)/bin/bt_run --trace trees/examples/monitored_task.xml
+
+format:
+	find core plugins tools test bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

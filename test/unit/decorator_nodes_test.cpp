@@ -1,0 +1,146 @@
+// Decorators: statuses, halts, retries within a tick, yields and timers (on a simulated clock).
+#include <gtest/gtest.h>
+
+#include "trace_helpers.h"
+
+using namespace abt_test;
+
+namespace
+{
+std::vector<std::string> trace(const std::string& body, const std::string& steps)
+{
+  TraceRunner r;
+  r.load(wrapMain(body));
+  return r.run(steps);
+}
+std::vector<std::string> timedTrace(const std::string& body, const std::string& steps)
+{
+  ManualTraceRunner r;
+  r.load(wrapMain(body));
+  return r.run(steps);
+}
+}  // namespace
+
+TEST(Inverter, SwapsSuccessAndFailurePassesRunning)
+{
+  EXPECT_EQ(trace(R"(<Inverter><TestAction name="A" script="S,F,R"/></Inverter>)", "t,t,t"),
+            lines({ "tick 1 -> FAILURE | A:S", "tick 2 -> SUCCESS | A:F", "tick 3 -> RUNNING | A:R" }));
+}
+
+TEST(ForceSuccessFailure, OverrideCompletedChildOnly)
+{
+  EXPECT_EQ(trace(R"(<ForceSuccess><TestAction name="A" script="F,R"/></ForceSuccess>)", "t,t"),
+            lines({ "tick 1 -> SUCCESS | A:F", "tick 2 -> RUNNING | A:R" }));
+  EXPECT_EQ(trace(R"(<ForceFailure><TestAction name="A" script="S"/></ForceFailure>)", "t"),
+            lines({ "tick 1 -> FAILURE | A:S" }));
+}
+
+TEST(RetryUntilSuccessful, YieldsAfterSynchronousFailureWithTickExactlyOnce)
+{
+  const std::string body = R"(<RetryUntilSuccessful num_attempts="3"><TestAction name="A" script="F,F,S"/></RetryUntilSuccessful>)";
+  EXPECT_EQ(trace(body, "t,t,t"), lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:F", "tick 3 -> SUCCESS | A:S" }));
+  EXPECT_EQ(trace(body, "T"), lines({ "tick 1 -> SUCCESS | A:F A:F A:S" }));
+}
+
+TEST(RetryUntilSuccessful, ExhaustedAttemptsFail)
+{
+  EXPECT_EQ(trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F"/></RetryUntilSuccessful>)", "T,T"),
+            lines({ "tick 1 -> FAILURE | A:F A:F", "tick 2 -> FAILURE | A:F A:F" }));
+}
+
+TEST(RetryUntilSuccessful, HaltResetsTheAttemptCounter)
+{
+  EXPECT_EQ(trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F,R,F,F"/></RetryUntilSuccessful>)",
+                  "t,t,halt,T"),
+            lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:R", "haltTree() | halt(A)",
+                    "tick 3 -> FAILURE | A:F A:F" }));
+}
+
+TEST(Repeat, FailureStopsAndResets)
+{
+  EXPECT_EQ(trace(R"(<Repeat num_cycles="3"><TestAction name="A" script="S,F,S"/></Repeat>)", "T,T"),
+            lines({ "tick 1 -> FAILURE | A:S A:F", "tick 2 -> SUCCESS | A:S A:S A:S" }));
+}
+
+TEST(Repeat, AsyncChildIsNotRepeatedWithinTheTick)
+{
+  EXPECT_EQ(trace(R"(<Repeat num_cycles="2"><TestAction name="A" script="R,S,R,S"/></Repeat>)", "T,T,T,T"),
+            lines({ "tick 1 -> RUNNING | A:R", "tick 2 -> RUNNING | A:S A:R", "tick 3 -> SUCCESS | A:S",
+                    "tick 4 -> SUCCESS | A:S A:S" }));
+}
+
+TEST(KeepRunningUntilFailure, RunningUntilChildFails)
+{
+  EXPECT_EQ(trace(R"(<KeepRunningUntilFailure><TestAction name="A" script="S,S,F"/></KeepRunningUntilFailure>)", "t,t,t"),
+            lines({ "tick 1 -> RUNNING | A:S", "tick 2 -> RUNNING | A:S", "tick 3 -> FAILURE | A:F" }));
+}
+
+TEST(RunOnce, SkipsAfterFirstCompletion)
+{
+  EXPECT_EQ(trace(R"(<Sequence><RunOnce><TestAction name="A" script="R,S"/></RunOnce><TestAction name="B" script="S"/></Sequence>)",
+                  "t,t,t"),
+            lines({ "tick 1 -> RUNNING | A:R", "tick 2 -> SUCCESS | A:S B:S", "tick 3 -> SUCCESS | B:S" }));
+  EXPECT_EQ(trace(R"(<RunOnce then_skip="false"><TestAction name="A" script="F,S"/></RunOnce>)", "t,t"),
+            lines({ "tick 1 -> FAILURE | A:F", "tick 2 -> FAILURE | -" }));
+}
+
+TEST(Timeout, HaltsChildAtTheDeadlineThenFails)
+{
+  EXPECT_EQ(timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R"/></Timeout>)", "t,sleep:50,t,sleep:60,t,t"),
+            lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | A:R",
+                    "sleep 60 ms | events during sleep: halt(A)", "tick 3 -> FAILURE | -", "tick 4 -> RUNNING | A:R" }));
+}
+
+TEST(Timeout, ChildCompletingInTimeCancelsTheTimer)
+{
+  EXPECT_EQ(timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R,S,S"/></Timeout>)", "t,sleep:50,t,sleep:100,t"),
+            lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> SUCCESS | A:S",
+                    "sleep 100 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
+}
+
+TEST(Timeout, FiresBeforeTheTickWhenTheDeadlinePassedBetweenTicks)
+{
+  ManualTraceRunner r;
+  r.load(wrapMain(R"(<Timeout msec="100"><TestAction name="A" script="R"/></Timeout>)"));
+  r.run("t");
+  r.manual->advance(std::chrono::milliseconds(150));  // no sleep step: the tick fires the timer
+  EXPECT_EQ(r.run("t"), lines({ "tick 2 -> FAILURE | halt(A)" }));
+}
+
+TEST(Delay, TicksChildAfterTheDelay)
+{
+  EXPECT_EQ(timedTrace(R"(<Delay delay_msec="100"><TestAction name="A" script="S"/></Delay>)", "t,sleep:50,t,sleep:60,t"),
+            lines({ "tick 1 -> RUNNING | -", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | -",
+                    "sleep 60 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
+}
+
+TEST(Delay, HaltCancelsTheDelay)
+{
+  EXPECT_EQ(timedTrace(R"(<Delay delay_msec="100"><TestAction name="A" script="S"/></Delay>)", "t,halt,sleep:150,t"),
+            lines({ "tick 1 -> RUNNING | -", "haltTree() | -", "sleep 150 ms | events during sleep: -",
+                    "tick 2 -> RUNNING | -" }));
+}
+
+TEST(Precondition, NotReEvaluatedWhileChildRuns)
+{
+  EXPECT_EQ(trace(R"(<Precondition if="go"><TestAction name="A" script="R,R,S"/></Precondition>)",
+                  "set:go=true,t,set:go=false,t,t,t"),
+            lines({ "set go := true", "tick 1 -> RUNNING | A:R", "set go := false", "tick 2 -> RUNNING | A:R",
+                    "tick 3 -> SUCCESS | A:S", "tick 4 -> FAILURE | -" }));
+}
+
+TEST(Precondition, ElseStatusIsConfigurable)
+{
+  EXPECT_EQ(trace(R"(<Precondition if="1 == 2" else="SKIPPED"><TestAction name="A" script="S"/></Precondition>)", "t"),
+            lines({ "tick 1 -> SKIPPED | -" }));
+}
+
+TEST(SubTreeNode, PassesChildStatusAndPropagatesHalt)
+{
+  TraceRunner r;
+  r.load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main"><Sequence><SubTree ID="Sub"/><TestAction name="B" script="S"/></Sequence></BehaviorTree>
+      <BehaviorTree ID="Sub"><TestAction name="A" script="R,S"/></BehaviorTree></root>)");
+  EXPECT_EQ(r.run("t,halt,t,t"), lines({ "tick 1 -> RUNNING | A:R", "haltTree() | halt(A)", "tick 2 -> SUCCESS | A:S B:S",
+                                         "tick 3 -> SUCCESS | A:S B:S" }));
+}
