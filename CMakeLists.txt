@@ -19,12 +19,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(tinyxml2 REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest)
   catkin_package(
-    INCLUDE_DIRS core/include plugins/include
-    LIBRARIES adaptive_bt_core adaptive_bt_plugins
+    INCLUDE_DIRS core/include plugins/include conditions/include strategies/include
+    LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_plugins
     CATKIN_DEPENDS roscpp pluginlib)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
@@ -51,13 +52,34 @@ target_include_directories(adaptive_bt_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(adaptive_bt_core PRIVATE tinyxml2::tinyxml2)
 
+# The experience store (SQLite stays private to it).
+add_library(adaptive_bt_experience
+  core/src/experience/attempt_record.cpp
+  core/src/experience/sqlite_experience_store.cpp)
+target_link_libraries(adaptive_bt_experience PUBLIC adaptive_bt_core PRIVATE SQLite::SQLite3)
+
+#------------------------------------------------------------------------- adaptive layer
+# ROS-free: the plugin API (header-only), the adaptive runtime and the plugins we ship.
+add_library(adaptive_bt_adaptive
+  plugins/src/adaptive/adaptive_runtime.cpp
+  plugins/src/adaptive/builtin_plugins.cpp
+  plugins/src/selectors/cost_minimizing_selector.cpp
+  plugins/src/selectors/fixed_order_selector.cpp
+  plugins/src/estimators/valve_rotation_estimator.cpp
+  conditions/src/effort_limit_condition.cpp)
+target_include_directories(adaptive_bt_adaptive PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/conditions/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/strategies/include>)
+target_link_libraries(adaptive_bt_adaptive PUBLIC adaptive_bt_experience)
+
 #------------------------------------------------------------------------------- ROS layers
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
   add_library(adaptive_bt_plugins plugins/src/plugin_loader.cpp plugins/src/test_leaves_library.cpp)
   target_include_directories(adaptive_bt_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
-  target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_core ${catkin_LIBRARIES})
+  target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_adaptive ${catkin_LIBRARIES})
 
   add_executable(bt_run tools/bt_run.cpp)
   target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
@@ -110,6 +132,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(random_tree_test test/unit/random_tree_test.cpp)
   abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)
   target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
+
+  # The adaptive layer (ROS-free).
+  abt_add_unit_test(adaptive_task_test test/unit/adaptive_task_test.cpp)
+  target_link_libraries(adaptive_task_test adaptive_bt_adaptive)
 
   # bt_run against its command-line contract (runs the built tool through its wrapper).
   add_test(NAME bt_run_cli_test
@@ -177,11 +203,11 @@ endif()
 
 #------------------------------------------------------------------------------------ install
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
-  install(TARGETS adaptive_bt_core adaptive_bt_plugins
+  install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_plugins
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
   install(TARGETS bt_run RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  install(DIRECTORY core/include/ plugins/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

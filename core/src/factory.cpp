@@ -272,10 +272,48 @@ const std::set<std::string>& knownSpecialAttributes()
 }  // namespace
 
 /// Loads documents, validates trees and instantiates them (friend of NodeFactory and Tree).
-class TreeBuilder
+class TreeBuilder : public ExpansionContext
 {
 public:
   TreeBuilder(const NodeFactory& factory, NodeFactory::Library& library) : f_(factory), lib_(library) {}
+
+  const NodeFactory& factory() const override { return f_; }
+
+  void addTrees(const std::string& xml, const std::string& file_name) override
+  {
+    XmlElement root = parseXml(xml, file_name);
+    if (root.tag != "root")
+      throw LoadError(file_name, root.line, "the document root is <" + root.tag + ">; expected <root BTCPP_format=\"4\">");
+    for (XmlElement& child : root.children)
+    {
+      if (child.tag == "TreeNodesModel")
+      {
+        readModels(child);
+        continue;
+      }
+      if (child.tag != "BehaviorTree")
+        throw LoadError(file_name, child.line,
+                        "unexpected element <" + child.tag + "> in an added document; expected <BehaviorTree>");
+      const std::string* id = child.attribute("ID");
+      if (id)
+      {
+        auto existing = lib_.trees.find(*id);
+        if (existing != lib_.trees.end())
+        {
+          auto raw = added_raw_.find(*id);
+          if (raw != added_raw_.end() && raw->second == writeXml(child))
+            continue;  // the same subtree, added again (e.g. two tasks sharing a strategy)
+          throw LoadError(file_name, child.line,
+                          "<BehaviorTree ID=\"" + *id + "\"> is defined twice (first at " +
+                              existing->second->fileName() + ":" + std::to_string(existing->second->line) + ")");
+        }
+        added_raw_[*id] = writeXml(child);
+      }
+      std::vector<std::string> ids;
+      addTree(std::move(child), ids);
+      pending_trees_.insert(pending_trees_.end(), ids.begin(), ids.end());
+    }
+  }
 
   void loadText(const std::string& xml, const std::string& file_name, LoadState& state, bool is_top)
   {
@@ -331,13 +369,18 @@ public:
     }
   }
 
-  void expandAndValidate(const std::vector<std::string>& tree_ids)
+  void expandAndValidate(const std::vector<std::string>& document_trees)
   {
-    for (const auto& id : tree_ids)
+    // Expanders may add trees (addTrees); those are expanded and validated too.
+    std::vector<std::string> tree_ids = document_trees;
+    for (size_t i = 0; i < tree_ids.size(); ++i)
     {
+      const std::string id = tree_ids[i];
       XmlElement expanded = *lib_.trees.at(id);
       expand(expanded, 0);
       lib_.trees[id] = std::make_shared<const XmlElement>(std::move(expanded));
+      tree_ids.insert(tree_ids.end(), pending_trees_.begin(), pending_trees_.end());
+      pending_trees_.clear();
     }
     for (const auto& id : tree_ids)
       validateTree(*lib_.trees.at(id));
@@ -472,7 +515,7 @@ private:
       XmlElement replacement;
       try
       {
-        replacement = it->second(e, f_);
+        replacement = it->second(e, *this);
       }
       catch (const LoadError&)
       {
@@ -874,6 +917,8 @@ private:
   Tree* tree_ = nullptr;
   uint16_t next_uid_ = 1;
   std::set<const NodeManifest*> seen_manifests_;
+  std::vector<std::string> pending_trees_;
+  std::map<std::string, std::string> added_raw_;
 };
 
 NodeFactory::Library NodeFactory::loadDocument(const std::string& xml, const std::string& file_name) const

@@ -239,7 +239,7 @@ TEST(Loader, ExpanderRewritesMacroElements)
 {
   NodeFactory f;
   registerTestLeaves(f, nullptr);
-  f.registerExpander("Twice", [](const XmlElement& e, const NodeFactory&) {
+  f.registerExpander("Twice", [](const XmlElement& e, ExpansionContext&) {
     XmlElement seq;
     seq.tag = "Sequence";
     seq.file = e.file;

@@ -19,7 +19,23 @@ class NodeFactory;
 /// Rewrites one macro element (registered by tag) into plain elements before validation.
 /// Used for the adaptive task: <AdaptiveTask ...> expands into the attempt loop, the strategy
 /// selection and the condition monitor. `factory` lets the expander check what is registered.
-using XmlExpander = std::function<XmlElement(const XmlElement& element, const NodeFactory& factory)>;
+/// What an expander may do besides rewriting its element: read the factory and add
+/// <BehaviorTree>s to the document being loaded (e.g. the subtrees of an adaptive task's
+/// strategies). Valid only during the expander call.
+class ExpansionContext
+{
+public:
+  virtual ~ExpansionContext() = default;
+  virtual const NodeFactory& factory() const = 0;
+  /// Adds the <BehaviorTree>s of a BT.CPP v4 document to the document being loaded; they are
+  /// expanded and validated like the document's own. A tree whose ID the document already
+  /// has is skipped when its content is identical and an error otherwise.
+  virtual void addTrees(const std::string& xml, const std::string& file_name) = 0;
+};
+
+/// Rewrites a macro element (e.g. <AdaptiveTask>) into engine nodes. Throw LoadError (or any
+/// exception, which becomes a LoadError at the element's line) to reject it.
+using XmlExpander = std::function<XmlElement(const XmlElement& element, ExpansionContext& context)>;
 
 /// Registry of node types and of <BehaviorTree> definitions; loads XML into trees.
 ///

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/core/exceptions.h"
+#include "adaptive_bt/experience/attempt_record.h"
+
+namespace adaptive_bt
+{
+/// A store that cannot be opened or written: names the file and what is wrong.
+class ExperienceStoreError : public RuntimeError
+{
+public:
+  using RuntimeError::RuntimeError;
+};
+
+/// Which past data a selector may see. Ablations A and B: only the current trial; ablation C
+/// (and normal operation): everything recorded up to and including the current trial.
+/// Every attempt is always recorded, whatever the view.
+struct ExperienceView
+{
+  int64_t trial_id = 0;
+  bool include_earlier_trials = true;
+};
+
+/// The largest |effort| per joint seen in a task-state bin, over the visible attempts of one
+/// strategy. States are corrected by the per-trial offsets (see recordStateOffset()).
+struct EffortBin
+{
+  double state_lo = 0.0;
+  double state_hi = 0.0;
+  std::vector<double> max_abs_effort_nm;
+  uint64_t samples = 0;
+};
+
+/// Progress and durations of the visible attempts of one strategy, for time estimates.
+struct StrategyProgress
+{
+  /// Attempts that made progress as designed (task complete, strategy finished, regrasp).
+  int productive_attempts = 0;
+  double productive_duration_s = 0.0;
+  double productive_progress = 0.0;  ///< sum of |end_state − start_state|
+  /// Attempts ended by a condition whose cause is STRATEGY_SWITCH (the cost of a switch).
+  int switch_attempts = 0;
+  double switch_duration_s = 0.0;
+  /// Everything else (failures).
+  int failed_attempts = 0;
+};
+
+/// Summary figures of a store.
+struct ExperienceCounts
+{
+  uint64_t trials = 0;
+  uint64_t attempts = 0;
+  uint64_t samples = 0;
+};
+
+/// Persistent record of every attempt, and the queries a selector needs.
+///
+/// Threading: one instance belongs to one thread at a time (the thread that ticks the tree).
+/// Several processes may open the same store: one writes while others read.
+class ExperienceStore
+{
+public:
+  virtual ~ExperienceStore() = default;
+
+  /// Declares a task's task-state bin width and joint names (the order of every effort
+  /// vector recorded for it). Idempotent; throws when they differ from what the store holds.
+  virtual void declareTask(const std::string& task, double state_bin_width, const std::vector<std::string>& joint_names) = 0;
+  virtual std::vector<std::string> jointNames(const std::string& task) const = 0;
+
+  /// Starts a trial and returns its id (ids increase: a later trial has a larger id).
+  virtual int64_t beginTrial(const TrialScope& scope) = 0;
+  /// Records one attempt, its samples and its binned summary in one transaction; returns its id.
+  virtual int64_t recordAttempt(const AttemptRecord& attempt) = 0;
+  /// Records whether an attempt counted against max_attempts (decided after it ended when its
+  /// cause was STRATEGY_SWITCH).
+  virtual void recordAccounting(int64_t attempt_id, bool counted) = 0;
+  /// Records the per-trial offset: states of that trial read as (measured − offset). Used
+  /// when a tightened valve shows where "tight" was; raw rows are never rewritten.
+  virtual void recordStateOffset(int64_t trial_id, double offset) = 0;
+  virtual void endTrial(int64_t trial_id, bool success, const std::string& reason, int counted_attempts,
+                        double duration_s) = 0;
+
+  /// Effort bins of `strategy` overlapping [state_lo, state_hi], ordered by state.
+  virtual std::vector<EffortBin> effortProfile(const ExperienceView& view, const std::string& task,
+                                               const std::string& strategy, double state_lo,
+                                               double state_hi) const = 0;
+  virtual StrategyProgress progress(const ExperienceView& view, const std::string& task,
+                                    const std::string& strategy) const = 0;
+  virtual ExperienceCounts counts() const = 0;
+};
+
+}  // namespace adaptive_bt

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <string>
+
+#include "adaptive_bt/experience/attempt_record.h"
+#include "adaptive_bt/experience/task_state.h"
+#include "adaptive_bt/plugin_base.h"
+
+namespace adaptive_bt
+{
+class Strategy;
+
+/// Task conditions say the task is complete (SUCCESS = done, FAILURE = still going); strategy
+/// conditions guard a constraint (SUCCESS = fine, FAILURE = violated: preempt the attempt).
+enum class ConditionKind
+{
+  TASK,
+  STRATEGY,
+};
+
+/// What a condition sees when checked.
+struct ConditionContext
+{
+  const std::string* task = nullptr;        ///< the adaptive task checking it
+  const Strategy* active_strategy = nullptr;  ///< the strategy running now (never null while one runs)
+  double now_s = 0.0;                         ///< clock of the tree
+  double attempt_elapsed_s = 0.0;
+};
+
+struct ConditionResult
+{
+  bool satisfied = true;
+  /// When it fires (a strategy condition not satisfied, a task condition satisfied): why, for
+  /// the operator ("wrist effort 31.2 Nm > safe limit 30.0 Nm of low_torque").
+  std::string reason;
+};
+
+/// A synchronous check over robot state, ticked as a condition node (`<CheckCondition
+/// condition="NAME"/>`) on every tick of the running strategy.
+///
+/// The base reads the standard parameter `reattempt` (counted | regrasp | strategy_switch |
+/// not_counted; default: defaultReattemptCause()) that says how a re-attempt after this
+/// condition fired is accounted.
+class Condition : public PluginBase
+{
+public:
+  /// Checks the condition. Threading: the tick thread; must not block and should take
+  /// microseconds (it runs on every tick). Exceptions become FAILURE of the node with the
+  /// message logged.
+  ConditionResult check(const ConditionContext& context) { return onCheck(context); }
+  /// Called when an attempt starts (clears per-attempt state such as a latched spike).
+  void resetForAttempt() { onResetForAttempt(); }
+
+  virtual ConditionKind kind() const = 0;
+  ReattemptCause reattemptCause() const { return cause_; }
+
+protected:
+  virtual ConditionResult onCheck(const ConditionContext& context) = 0;
+  virtual void onResetForAttempt() {}
+  virtual void onConfigure(const ParameterMap& params, const ResourceRegistry& resources) = 0;
+  virtual ReattemptCause defaultReattemptCause() const { return ReattemptCause::COUNTED; }
+
+private:
+  std::string kindName() const final { return "condition"; }
+  void onInitialize(const ParameterMap& params, const ResourceRegistry& resources) final
+  {
+    cause_ = defaultReattemptCause();
+    if (params.has("reattempt"))
+      cause_ = reattemptCauseFromString(params.get<std::string>("reattempt", ""));
+    onConfigure(params, resources);
+  }
+  ReattemptCause cause_ = ReattemptCause::COUNTED;
+};
+
+}  // namespace adaptive_bt

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace adaptive_bt
+{
+/// Joint state with efforts. Every reading carries its timestamp (seconds of the host's clock:
+/// simulated time in lockstep, ROS time under ROS) so a condition can tell stale data.
+struct JointStateReading
+{
+  double stamp_s = -1.0;  ///< < 0: nothing received yet
+  std::vector<std::string> names;
+  std::vector<double> position_rad;
+  std::vector<double> velocity_rad_s;
+  std::vector<double> effort_nm;
+
+  bool received() const { return stamp_s >= 0.0; }
+};
+
+/// Latest joint state of the arm. Threading: read on the tick thread; latest() never blocks
+/// and returns a reading that stays valid until the next root tick.
+class JointStateSource
+{
+public:
+  virtual ~JointStateSource() = default;
+  virtual const JointStateReading& latest() const = 0;
+};
+
+/// What is measured about the manipulated device: the handle's rotation (unwrapped, rad,
+/// positive in the closing direction) for a valve, the stroke and latch for a button.
+struct DeviceReading
+{
+  double stamp_s = -1.0;
+  double rotation_rad = 0.0;
+  double stroke_m = 0.0;
+  bool engaged = false;  ///< button latched down
+  bool received() const { return stamp_s >= 0.0; }
+};
+
+/// Latest device measurement (perception, or joint angles while grasped). Same threading
+/// contract as JointStateSource.
+class DeviceStateSource
+{
+public:
+  virtual ~DeviceStateSource() = default;
+  virtual DeviceReading latest() const = 0;
+};
+
+/// Named joint-effort snapshots that strategies take at defined moments ("pre_lift",
+/// "post_lift") and estimators read (the object's weight from the effort change when lifting).
+/// Threading: tick thread only.
+class EffortSnapshots
+{
+public:
+  void record(const std::string& name, double stamp_s, std::vector<double> effort_nm)
+  {
+    snapshots_[name] = { stamp_s, std::move(effort_nm) };
+  }
+  const std::vector<double>* find(const std::string& name) const
+  {
+    auto it = snapshots_.find(name);
+    return it == snapshots_.end() ? nullptr : &it->second.effort_nm;
+  }
+  void clear() { snapshots_.clear(); }
+
+private:
+  struct Snapshot
+  {
+    double stamp_s;
+    std::vector<double> effort_nm;
+  };
+  std::map<std::string, Snapshot> snapshots_;
+};
+
+}  // namespace adaptive_bt

@@ -1,0 +1,133 @@
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/core/factory.h"
+#include "adaptive_bt/plugin_base.h"
+
+namespace adaptive_bt
+{
+/// A safe effort limit of one joint under one strategy (the hard limit scaled down by the
+/// strategy's safety factor).
+struct JointEffortLimit
+{
+  std::string joint;
+  double limit_nm = std::numeric_limits<double>::infinity();
+};
+
+/// Durations used while no attempt of the strategy has been recorded.
+struct NominalTiming
+{
+  double attempt_duration_s = 10.0;  ///< one attempt, setup to retract
+  double progress_per_attempt = 1.0;  ///< task-state change of one full attempt (e.g. rad)
+  double overhead_s = 5.0;            ///< approach + grasp + retract: the cost of a switch
+};
+
+/// A continuous strategy parameter (the groceries speed factor `a ∈ [a_L, a_H(s)]`).
+struct ParameterRange
+{
+  bool continuous = false;
+  std::string name;
+  double low = 0.0;   ///< a_L
+  double high = 1.0;  ///< the largest value ever allowed
+};
+
+/// A manipulation strategy: a subtree of its own node types plus what the selector needs.
+///
+/// The base reads these standard parameters (all optional) before onInitialize():
+/// \code
+///   joints: "j1;j2;..."                   joint names of effort_limits_nm
+///   effort_limits_nm: "10;20;..."         safe limits, same order
+///   nominal_attempt_duration_s: 10        NominalTiming
+///   nominal_progress_per_attempt: 1.0
+///   nominal_overhead_s: 5
+///   parameter_name: speed_factor          ParameterRange (continuous when parameter_min given)
+///   parameter_min: 0.2
+///   parameter_max: 1.0
+/// \endcode
+/// The subtree is instantiated under the adaptive task as
+/// `<SubTree ID="{subtreeId()}" strategy="{name}" parameter="{task_parameter}"/>`, so its nodes
+/// read the selected parameter from the `parameter` key of their blackboard.
+class Strategy : public PluginBase
+{
+public:
+  /// Registers the node types the subtree uses. IDs must be prefixed (nodeId()) so two
+  /// instances or plugins cannot clash. Called once, on the tree-building thread.
+  void registerNodes(NodeFactory& factory)
+  {
+    if (!isInitialized())
+      throw LogicError(describe() + ": registerNodes() before initialize()");
+    onRegisterNodes(factory);
+  }
+
+  /// The BehaviorTree.CPP v4 document (<root BTCPP_format="4">) defining subtreeId(), and any
+  /// trees it includes. Called at load; must not block.
+  virtual std::string subtreeXml() const = 0;
+  /// ID of the strategy's main subtree; default "Strategy.<name>".
+  virtual std::string subtreeId() const { return "Strategy." + name(); }
+  /// Condition node elements (XML text, zero or more) checked only while this strategy runs,
+  /// e.g. `<CheckCondition condition="low_torque_pose_limit"/>`. Default: none.
+  virtual std::string conditionsXml() const { return {}; }
+
+  /// Safe per-joint effort limits. Read by the selector and by EffortLimitCondition; must be
+  /// cheap and must not block (called on the tick thread).
+  virtual const std::vector<JointEffortLimit>& effortLimits() const { return limits_; }
+  virtual const NominalTiming& nominal() const { return nominal_; }
+  virtual const ParameterRange& parameterRange() const { return range_; }
+
+  /// "<name>.<local>": node IDs of this instance.
+  std::string nodeId(const std::string& local) const { return name() + "." + local; }
+
+protected:
+  /// Register the subtree's node types (default: none, e.g. when the subtree uses only
+  /// built-in or separately loaded nodes).
+  virtual void onRegisterNodes(NodeFactory& factory) {}
+  /// Read the strategy's own parameters and resources.
+  virtual void onConfigure(const ParameterMap& params, const ResourceRegistry& resources) = 0;
+
+  std::vector<JointEffortLimit> limits_;
+  NominalTiming nominal_;
+  ParameterRange range_;
+
+private:
+  std::string kindName() const final { return "strategy"; }
+  void onInitialize(const ParameterMap& params, const ResourceRegistry& resources) final
+  {
+    const auto joints = params.get<std::vector<std::string>>("joints", {});
+    const auto limits = params.get<std::vector<double>>("effort_limits_nm", {});
+    if (joints.size() != limits.size())
+      throw RuntimeError(describe() + ": 'joints' names " + std::to_string(joints.size()) +
+                         " joints but 'effort_limits_nm' has " + std::to_string(limits.size()) + " values");
+    for (size_t i = 0; i < joints.size(); ++i)
+    {
+      if (!(limits[i] > 0.0))
+        throw RuntimeError(describe() + ": effort limit of joint '" + joints[i] + "' must be positive");
+      limits_.push_back({ joints[i], limits[i] });
+    }
+    nominal_.attempt_duration_s = params.get<double>("nominal_attempt_duration_s", nominal_.attempt_duration_s);
+    nominal_.progress_per_attempt = params.get<double>("nominal_progress_per_attempt", nominal_.progress_per_attempt);
+    nominal_.overhead_s = params.get<double>("nominal_overhead_s", nominal_.overhead_s);
+    if (!(nominal_.attempt_duration_s > 0.0) || !(nominal_.progress_per_attempt > 0.0) || nominal_.overhead_s < 0.0)
+      throw RuntimeError(describe() +
+                         ": nominal_attempt_duration_s and nominal_progress_per_attempt must be positive, "
+                         "nominal_overhead_s not negative");
+    range_.name = params.get<std::string>("parameter_name", "speed_factor");
+    if (params.has("parameter_min"))
+    {
+      range_.continuous = true;
+      range_.low = params.get<double>("parameter_min", 0.0);
+      range_.high = params.get<double>("parameter_max", 1.0);
+      if (!(range_.low > 0.0) || !(range_.high >= range_.low))
+        throw RuntimeError(describe() + ": need 0 < parameter_min <= parameter_max");
+    }
+    else
+    {
+      params.get<double>("parameter_max", 1.0);  // accepted, meaningless without a minimum
+    }
+    onConfigure(params, resources);
+  }
+};
+
+}  // namespace adaptive_bt
