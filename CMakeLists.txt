@@ -134,6 +134,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
 
   # The adaptive layer (ROS-free).
+  abt_add_unit_test(experience_store_test test/unit/experience_store_test.cpp)
+  target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)
+  abt_add_unit_test(selector_test test/unit/selector_test.cpp)
+  target_link_libraries(selector_test adaptive_bt_adaptive)
   abt_add_unit_test(adaptive_task_test test/unit/adaptive_task_test.cpp)
   target_link_libraries(adaptive_task_test adaptive_bt_adaptive)
 

@@ -24,8 +24,8 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
   if (!r.received())
     return { false, "no joint state received yet" };
   if (ctx.now_s - r.stamp_s > stale_after_s_)
-    return { false, "joint state is stale: " + formatDouble(ctx.now_s - r.stamp_s) + " s old (limit " +
-                        formatDouble(stale_after_s_) + " s)" };
+    return { false, "joint state is stale: " + formatRounded(ctx.now_s - r.stamp_s) + " s old (limit " +
+                        formatRounded(stale_after_s_) + " s)" };
   const auto& limits = ctx.active_strategy->effortLimits();
   if (cached_strategy_ != ctx.active_strategy || cached_names_ != r.names)
   {
@@ -49,8 +49,8 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
     if (std::fabs(effort) > limits[k].limit_nm)
     {
       if (++over_count_ >= debounce_samples_)
-        return { false, limits[k].joint + " effort " + formatDouble(std::fabs(effort)) + " Nm > safe limit " +
-                            formatDouble(limits[k].limit_nm) + " Nm of " + ctx.active_strategy->name() };
+        return { false, limits[k].joint + " effort " + formatRounded(std::fabs(effort)) + " Nm > safe limit " +
+                            formatRounded(limits[k].limit_nm) + " Nm of " + ctx.active_strategy->name() };
       return {};
     }
   }

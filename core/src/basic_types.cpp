@@ -1,9 +1,12 @@
 #include "adaptive_bt/core/basic_types.h"
 
+#include <cmath>
+
 #include <cxxabi.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "adaptive_bt/core/any.h"
@@ -170,13 +173,24 @@ PortDirection convertFromString<PortDirection>(StringView text)
 std::string formatDouble(double value)
 {
   char buffer[40];
+  // The shortest text that reads back as the same double; plain notation where that is as
+  // exact ("50", not "5e+01"), exponents only for very large or small magnitudes.
+  const double magnitude = std::fabs(value);
+  const bool plain_ok = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
   for (int precision = 1; precision <= 17; ++precision)
   {
     std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value)
+    if (std::strtod(buffer, nullptr) == value && (!plain_ok || !std::strchr(buffer, 'e')))
       return buffer;
   }
   std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+std::string formatRounded(double value, int significant_digits)
+{
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", significant_digits, value);
   return buffer;
 }
 

@@ -361,8 +361,12 @@ TEST(AdaptiveTask, StrategyConditionHaltsTheStrategyInTheSameTickAndRecoveryRuns
   const int halt_tick = std::stoi(halt->substr(halt->find('@') + 1));
   // No tick of the low-torque strategy at or after the halt tick.
   for (auto it = log.begin(); it != log.end(); ++it)
+  {
     if (it->rfind("run(low_torque)@", 0) == 0)
+    {
       EXPECT_LT(std::stoi(it->substr(it->find('@') + 1)), halt_tick) << *it;
+    }
+  }
   // Order after the halt: recovery, then the next attempt's setup, then high torque starts.
   auto recover = std::find_if(halt, log.end(), [](const std::string& s) { return s.rfind("recover@", 0) == 0; });
   auto setup = std::find_if(halt, log.end(), [](const std::string& s) { return s.rfind("setup@", 0) == 0; });

@@ -206,16 +206,16 @@ Selection CostMinimizingSelector::onSelect(const SelectionRequest& req)
   }
   if (sel.feasible)
   {
-    sel.reason = "'" + sel.strategy + "' has the lowest estimated time to finish (" + formatDouble(best) +
-                 " s) among the feasible strategies at s=" + formatDouble(req.state.value);
+    sel.reason = "'" + sel.strategy + "' has the lowest estimated time to finish (" + formatRounded(best) +
+                 " s) among the feasible strategies at s=" + formatRounded(req.state.value);
   }
   else
   {
     std::string why;
     for (const auto& a : sel.assessments)
-      why += (why.empty() ? "" : "; ") + a.strategy + ": " + a.limiting_joint + " reached " + formatDouble(a.effort_nm) +
-             " Nm > safe " + formatDouble(a.limit_nm) + " Nm";
-    sel.reason = "every strategy exceeds a safe effort limit near s=" + formatDouble(req.state.value) + " (" + why + ")";
+      why += (why.empty() ? "" : "; ") + a.strategy + ": " + a.limiting_joint + " reached " + formatRounded(a.effort_nm) +
+             " Nm > safe " + formatRounded(a.limit_nm) + " Nm";
+    sel.reason = "every strategy exceeds a safe effort limit near s=" + formatRounded(req.state.value) + " (" + why + ")";
   }
   return sel;
 }

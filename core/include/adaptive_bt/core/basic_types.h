@@ -197,5 +197,7 @@ PortDirection convertFromString<PortDirection>(StringView text);
 
 /// Formats a double with the fewest digits that read back to the same value.
 std::string formatDouble(double value);
+/// `value` rounded to `significant_digits` for messages ("13.5", not "13.500000000012").
+std::string formatRounded(double value, int significant_digits = 4);
 
 }  // namespace adaptive_bt
