@@ -77,7 +77,8 @@ target_link_libraries(adaptive_bt_adaptive PUBLIC adaptive_bt_experience)
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
-  add_library(adaptive_bt_plugins plugins/src/plugin_loader.cpp plugins/src/test_leaves_library.cpp)
+  add_library(adaptive_bt_plugins plugins/src/plugin_loader.cpp plugins/src/plugin_exports.cpp
+    plugins/src/test_leaves_library.cpp)
   target_include_directories(adaptive_bt_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
   target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_adaptive ${catkin_LIBRARIES})
 
@@ -86,13 +87,16 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   target_link_libraries(bt_run adaptive_bt_plugins)
 else()
   add_executable(bt_run tools/bt_run.cpp)
-  target_link_libraries(bt_run adaptive_bt_core)
+  target_link_libraries(bt_run adaptive_bt_adaptive)
 endif()
+
+add_executable(experience tools/experience.cpp)
+target_link_libraries(experience adaptive_bt_experience SQLite::SQLite3)
 
 # build/bin/<tool>: runnable without sourcing anything. The wrapper puts this package's
 # source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
 # (plugin libraries), ahead of whatever the caller already has.
-set(ABT_TOOLS bt_run)
+set(ABT_TOOLS bt_run experience)
 foreach(tool ${ABT_TOOLS})
   set(ABT_TOOL_NAME ${tool})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_wrapper.sh.in ${CMAKE_BINARY_DIR}/bin/${tool} @ONLY
@@ -146,6 +150,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_cli_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli)
 
+  add_test(NAME adaptive_cli_test
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/adaptive_cli_test.sh ${CMAKE_BINARY_DIR}/bin
+            ${CMAKE_CURRENT_SOURCE_DIR})
+
   if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     # An integrator's package, built on its own against our devel space (the core is not
     # rebuilt), then loaded by name through pluginlib.
@@ -191,6 +199,9 @@ if(ADAPTIVE_BT_BENCH)
     set_target_properties(bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     target_compile_definitions(bench_engine PRIVATE
       ABT_BENCH_TREES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/design/bench_trees")
+    add_executable(bench_adaptive bench/bench_adaptive.cpp)
+    target_link_libraries(bench_adaptive adaptive_bt_adaptive benchmark::benchmark)
+    set_target_properties(bench_adaptive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   endif()
 endif()
 
@@ -211,7 +222,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-  install(TARGETS bt_run RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS bt_run experience RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

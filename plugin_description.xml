@@ -3,4 +3,25 @@
   <class name="adaptive_bt/TestLeavesLibrary" type="adaptive_bt::TestLeavesLibrary" base_class_type="adaptive_bt::NodeLibrary">
     <description>The scripted test leaves of bt_run (TestAction, TestCondition, TestHasKey) as a node library.</description>
   </class>
+  <class name="adaptive_bt/CostMinimizingSelector" type="adaptive_bt::selectors::CostMinimizingSelector" base_class_type="adaptive_bt::StrategySelector">
+    <description>Selects the strategy with the least estimated time to finish among those recorded efforts show to be safe.</description>
+  </class>
+  <class name="adaptive_bt/FixedOrderSelector" type="adaptive_bt::selectors::FixedOrderSelector" base_class_type="adaptive_bt::StrategySelector">
+    <description>Selects the first strategy in a fixed order not ruled out in the trial, like a Fallback.</description>
+  </class>
+  <class name="adaptive_bt/ValveRotationEstimator" type="adaptive_bt::estimators::ValveRotationEstimator" base_class_type="adaptive_bt::TaskStateEstimator">
+    <description>Estimates a valve's rotation away from tight, shifting a tightening trial so tight reads 0.</description>
+  </class>
+  <class name="adaptive_bt/ButtonStateEstimator" type="adaptive_bt::estimators::ButtonStateEstimator" base_class_type="adaptive_bt::TaskStateEstimator">
+    <description>Reports a latching button as on (1) or off (0).</description>
+  </class>
+  <class name="adaptive_bt/ObjectWeightEstimator" type="adaptive_bt::estimators::ObjectWeightEstimator" base_class_type="adaptive_bt::TaskStateEstimator">
+    <description>Estimates an object's load from the joint-effort change when lifting it.</description>
+  </class>
+  <class name="adaptive_bt/EffortLimitCondition" type="adaptive_bt::conditions::EffortLimitCondition" base_class_type="adaptive_bt::Condition">
+    <description>Fails when a joint effort exceeds the running strategy's safe limit or the joint state is stale.</description>
+  </class>
+  <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>A strategy whose subtree is a BehaviorTree of the document, built from registered node types.</description>
+  </class>
 </library>

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "adaptive_bt/adaptive_runtime.h"
+#include "adaptive_bt/builtin_plugins.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/core/test_leaves.h"
+#include "adaptive_bt/experience/sqlite_experience_store.h"
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
 #include "adaptive_bt/plugin_loader.h"
 #endif
@@ -30,6 +33,7 @@ const char* const kUsage =
     "       bt_run [--plugins NAME,...] --bench-load N FILE.xml\n"
     "       bt_run [--plugins NAME,...] --expand FILE.xml\n"
     "       bt_run [--plugins NAME,...] --models\n"
+    "  (any form also takes --experience DB: record adaptive tasks' attempts into an experience store)\n"
     "\n"
     "  --steps S        comma-separated steps: t (tickExactlyOnce), T (tickOnce), sleep:MS,\n"
     "                   set:KEY=true|false (bool on the root blackboard), halt (haltTree)\n"
@@ -68,6 +72,7 @@ struct Options
   long bench_ticks = 0;
   long bench_load = 0;
   std::vector<std::string> plugins;
+  std::string experience;
   std::string file;
 };
 
@@ -174,6 +179,8 @@ Options parseArgs(int argc, char** argv)
       o.bench_ticks = parsePositive(next("a number of ticks"), "--bench-ticks");
     else if (a == "--bench-load")
       o.bench_load = parsePositive(next("a number of loads"), "--bench-load");
+    else if (a == "--experience")
+      o.experience = next("the path of an experience store");
     else if (a == "--plugins")
     {
       const std::string list = next("a comma-separated list of lookup names");
@@ -372,7 +379,30 @@ int main(int argc, char** argv)
   // Declared before the factory so it outlives it and every tree.
   PluginLoader plugins;
 #endif
+  // Adaptive tasks (<AdaptiveTask>): our plugins in-process, others through pluginlib. Their
+  // events go to stderr as JSON lines (stdout carries only the contract's output).
+  auto catalog = std::make_shared<PluginCatalog>();
+  addBuiltinPlugins(*catalog);
+#ifdef ADAPTIVE_BT_WITH_PLUGINS
+  plugins.installInto(*catalog);
+#endif
+  std::shared_ptr<ExperienceStore> store;
+  if (!options.experience.empty())
+  {
+    try
+    {
+      store = std::make_shared<SqliteExperienceStore>(options.experience);
+    }
+    catch (const std::exception& ex)
+    {
+      std::cerr << "bt_run: " << ex.what() << std::endl;
+      return kExitUsage;
+    }
+  }
+  AdaptiveRuntime runtime(std::make_shared<ResourceRegistry>(), catalog, store);
+  runtime.setEventSink([](const RuntimeEvent& e) { std::cerr << "[adaptive_bt] " << e.toJson() << "\n"; });
   NodeFactory factory;
+  runtime.install(factory);
   TestEventRecorder recorder;
   registerTestLeaves(factory, options.trace ? &recorder : nullptr);
 

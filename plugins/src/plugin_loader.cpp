@@ -2,6 +2,11 @@
 
 #include <pluginlib/class_loader.hpp>
 
+#include "adaptive_bt/condition.h"
+#include "adaptive_bt/strategy.h"
+#include "adaptive_bt/strategy_selector.h"
+#include "adaptive_bt/task_state_estimator.h"
+
 namespace adaptive_bt
 {
 struct PluginLoader::Impl
@@ -9,6 +14,18 @@ struct PluginLoader::Impl
   // Created on first use: constructing a class loader crawls ROS_PACKAGE_PATH.
   std::shared_ptr<pluginlib::ClassLoader<NodeLibrary>> node_libraries;
   std::vector<std::shared_ptr<NodeLibrary>> loaded;
+  std::shared_ptr<pluginlib::ClassLoader<Strategy>> strategies;
+  std::shared_ptr<pluginlib::ClassLoader<Condition>> conditions;
+  std::shared_ptr<pluginlib::ClassLoader<StrategySelector>> selectors;
+  std::shared_ptr<pluginlib::ClassLoader<TaskStateEstimator>> estimators;
+
+  template <typename T>
+  pluginlib::ClassLoader<T>& loader(std::shared_ptr<pluginlib::ClassLoader<T>>& slot, const std::string& base)
+  {
+    if (!slot)
+      slot = std::make_shared<pluginlib::ClassLoader<T>>("adaptive_bt", base);
+    return *slot;
+  }
 
   pluginlib::ClassLoader<NodeLibrary>& nodeLoader()
   {
@@ -32,6 +49,40 @@ std::vector<std::string> PluginLoader::declaredNodeLibraries() const
   {
     return {};
   }
+}
+
+void PluginLoader::installInto(PluginCatalog& catalog)
+{
+  Impl* impl = impl_.get();
+  catalog.setFallback(
+      [impl](const std::string& base, const std::string& name) -> std::shared_ptr<void> {
+        if (base == "adaptive_bt::Strategy")
+          return impl->loader(impl->strategies, base).createSharedInstance(name);
+        if (base == "adaptive_bt::Condition")
+          return impl->loader(impl->conditions, base).createSharedInstance(name);
+        if (base == "adaptive_bt::StrategySelector")
+          return impl->loader(impl->selectors, base).createSharedInstance(name);
+        if (base == "adaptive_bt::TaskStateEstimator")
+          return impl->loader(impl->estimators, base).createSharedInstance(name);
+        return nullptr;
+      },
+      [impl](const std::string& base) -> std::vector<std::string> {
+        try
+        {
+          if (base == "adaptive_bt::Strategy")
+            return impl->loader(impl->strategies, base).getDeclaredClasses();
+          if (base == "adaptive_bt::Condition")
+            return impl->loader(impl->conditions, base).getDeclaredClasses();
+          if (base == "adaptive_bt::StrategySelector")
+            return impl->loader(impl->selectors, base).getDeclaredClasses();
+          if (base == "adaptive_bt::TaskStateEstimator")
+            return impl->loader(impl->estimators, base).getDeclaredClasses();
+        }
+        catch (const std::exception&)
+        {
+        }
+        return {};
+      });
 }
 
 void PluginLoader::loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory)

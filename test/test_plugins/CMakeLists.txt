@@ -8,5 +8,5 @@ find_package(catkin REQUIRED COMPONENTS adaptive_bt pluginlib)
 catkin_package()
 include_directories(${catkin_INCLUDE_DIRS})
 
-add_library(adaptive_bt_test_plugins src/counter_nodes.cpp)
+add_library(adaptive_bt_test_plugins src/counter_nodes.cpp src/scripted_strategy.cpp)
 target_link_libraries(adaptive_bt_test_plugins ${catkin_LIBRARIES})

@@ -2,6 +2,7 @@
 // ctest sets ROS_PACKAGE_PATH and CMAKE_PREFIX_PATH to the test package and its build.
 #include <gtest/gtest.h>
 
+#include "adaptive_bt/adaptive_runtime.h"
 #include "adaptive_bt/plugin_loader.h"
 #include "../unit/test_plugin_env.h"
 
@@ -70,4 +71,43 @@ TEST(PluginLoading, TreesKeepTheLibraryAliveAfterTheLoaderIsGone)
   }
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("n"), 1);
+}
+
+// Adaptive-BT plugins by lookup name: ours and an integrator's, through pluginlib only (the
+// catalog has no in-process classes here).
+TEST(PluginLoading, AdaptiveTaskFromPluginlibPlugins)
+{
+  PluginLoader loader;
+  auto catalog = std::make_shared<PluginCatalog>();
+  loader.installInto(*catalog);
+  EXPECT_NE(catalog->create<StrategySelector>("adaptive_bt/CostMinimizingSelector", "adaptive_bt::StrategySelector"),
+            nullptr);
+  const auto strategies = catalog->names<Strategy>("adaptive_bt::Strategy");
+  EXPECT_NE(std::find(strategies.begin(), strategies.end(), "adaptive_bt_test_plugins/CountingStrategy"),
+            strategies.end());
+
+  AdaptiveRuntime runtime(nullptr, catalog, nullptr);
+  NodeFactory factory;
+  runtime.install(factory);
+  Tree tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <AdaptiveTask name="count" max_attempts="2">
+        <Selector name="sel" type="adaptive_bt/FixedOrderSelector"/>
+        <Strategy name="counter" type="adaptive_bt_test_plugins/CountingStrategy" ticks="3"/>
+        <TaskCondition name="enough" type="adaptive_bt_test_plugins/AfterNChecksCondition" after="2"/>
+      </AdaptiveTask></BehaviorTree></root>)");
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), NodeStatus::SUCCESS);
+  ASSERT_NE(runtime.report("count"), nullptr);
+  EXPECT_TRUE(runtime.report("count")->success);
+  EXPECT_EQ(runtime.report("count")->attempts.front().record.reason, "checked 2 times");
+
+  try
+  {
+    catalog->create<Strategy>("adaptive_bt_test_plugins/Nope", "adaptive_bt::Strategy");
+    FAIL();
+  }
+  catch (const RuntimeError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("known: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("adaptive_bt_test_plugins/CountingStrategy"), std::string::npos) << e.what();
+  }
 }

@@ -242,6 +242,7 @@ SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Opti
 
 SqliteExperienceStore::~SqliteExperienceStore()
 {
+  sqlite3_finalize(data_version_stmt_);
   if (db_)
     sqlite3_close(db_);
 }
@@ -317,10 +318,16 @@ void SqliteExperienceStore::createOrCheckSchema()
 
 void SqliteExperienceStore::refreshIfChanged() const
 {
-  Statement s(db_, "PRAGMA data_version", path_);
+  // Called before every query: the prepared statement is kept (preparing costs microseconds).
+  if (!data_version_stmt_ && sqlite3_prepare_v2(db_, "PRAGMA data_version", -1, &data_version_stmt_, nullptr) != SQLITE_OK)
+    throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
   int64_t version = 0;
-  if (s.step())
-    version = s.int64(0);
+  const int rc = sqlite3_step(data_version_stmt_);
+  if (rc == SQLITE_ROW)
+    version = sqlite3_column_int64(data_version_stmt_, 0);
+  sqlite3_reset(data_version_stmt_);
+  if (rc != SQLITE_ROW)
+    throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
   if (!cache_->loaded || version != cache_->data_version)
   {
     loadCache();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "adaptive_bt/node_library.h"
+#include "adaptive_bt/plugin_catalog.h"
 
 namespace adaptive_bt
 {
@@ -30,6 +31,11 @@ public:
 
   /// Lookup names of every declared node library.
   std::vector<std::string> declaredNodeLibraries() const;
+
+  /// Makes `catalog` create strategies, conditions, selectors and estimators it does not know
+  /// in-process through pluginlib (base classes adaptive_bt::Strategy, ::Condition,
+  /// ::StrategySelector, ::TaskStateEstimator). This loader must outlive every plugin created.
+  void installInto(PluginCatalog& catalog);
 
 private:
   struct Impl;

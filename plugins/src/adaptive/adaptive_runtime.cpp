@@ -374,7 +374,14 @@ struct AdaptiveRuntime::Impl
   {
     auto est = estimators.find(s.estimator);
     if (est == estimators.end())
-      return TaskState{};
+    {
+      // No estimator: the task is one unit of work, not started.
+      TaskState unknown;
+      unknown.value = 0.0;
+      unknown.goal = 1.0;
+      unknown.known = false;
+      return unknown;
+    }
     return est->second.plugin->estimate();
   }
 

@@ -72,6 +72,7 @@ private:
   std::string path_;
   Options options_;
   sqlite3* db_ = nullptr;
+  mutable sqlite3_stmt* data_version_stmt_ = nullptr;
   std::unique_ptr<Cache> cache_;
 };
 

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# bt_run with an adaptive task, and the experience tool, from the command line.
+# usage: adaptive_cli_test.sh BIN_DIR SOURCE_DIR
+set -u
+BIN=$1
+SRC=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+failures=0
+passes=0
+
+expect() {  # expect NAME WANT_RC REGEX -- CMD...
+  local name=$1 want_rc=$2 regex=$3
+  shift 4
+  local out rc
+  out=$("$@" 2>&1)
+  rc=$?
+  if [ "$rc" != "$want_rc" ] || ! grep -Eq -- "$regex" <<<"$out"; then
+    echo "FAIL $name: exit $rc (expected $want_rc), output does not match /$regex/:"; echo "$out" | head -20
+    failures=$((failures+1)); return
+  fi
+  passes=$((passes+1))
+}
+
+EXAMPLE=$SRC/trees/examples/adaptive_task.xml
+expect run 0 '^SUCCESS after 5 ticks' -- "$BIN/bt_run" "$EXAMPLE"
+expect events 0 '"event":"attempt_ended".*"outcome":"strategy_failed".*"counted":true' -- "$BIN/bt_run" "$EXAMPLE"
+expect expand 0 '<AttemptLoop task="demo" max_attempts="3" name="demo">' -- "$BIN/bt_run" --expand "$EXAMPLE"
+expect expand_monitor 0 '<SubTree ID="FastStrategy" _successIf="demo_strategy != .fast."' -- "$BIN/bt_run" --expand "$EXAMPLE"
+expect models 0 'ID="SelectStrategy"' -- "$BIN/bt_run" --models
+
+# A load error inside an adaptive task names the file and line.
+sed 's/type="adaptive_bt\/CostMinimizingSelector"/type="adaptive_bt\/NoSuchSelector"/' "$EXAMPLE" > "$TMP/bad.xml"
+expect bad_selector 2 "bad.xml:13: no adaptive_bt::StrategySelector plugin named 'adaptive_bt/NoSuchSelector'.*known: .*adaptive_bt/CostMinimizingSelector" -- "$BIN/bt_run" "$TMP/bad.xml"
+
+# Recording, then the experience tool.
+expect record 0 '^SUCCESS after 5 ticks' -- "$BIN/bt_run" --experience "$TMP/x.db" "$EXAMPLE"
+expect record_again 0 '^SUCCESS' -- "$BIN/bt_run" --experience "$TMP/x.db" "$EXAMPLE"
+expect check 0 '^attempts 4 samples [1-9][0-9]*$' -- "$BIN/experience" check "$TMP/x.db"
+expect stats 0 'demo / fast: 4 attempts \(4 counted\)' -- "$BIN/experience" stats "$TMP/x.db"
+expect stats_trials 0 'demo: 2 trials, 2 succeeded' -- "$BIN/experience" stats "$TMP/x.db"
+expect export 0 'wrote trials.csv, attempts.csv and 1 samples file' -- "$BIN/experience" export "$TMP/x.db" --csv "$TMP/csv"
+if [ "$(wc -l < "$TMP/csv/attempts.csv")" != 5 ] || ! head -1 "$TMP/csv/samples_demo.csv" | grep -q '^attempt_id,seq,t_s,state_raw,state$'; then
+  echo "FAIL export_content"; head -3 "$TMP/csv/attempts.csv" "$TMP/csv/samples_demo.csv"; failures=$((failures+1))
+else
+  passes=$((passes+1))
+fi
+
+# Bad input gives a clear error, never a crash.
+expect missing 2 'does not exist' -- "$BIN/experience" check "$TMP/nothing.db"
+head -c 10000 /dev/urandom > "$TMP/garbage.db"
+expect garbage 2 'garbage.db cannot be read: file is not a database' -- "$BIN/experience" check "$TMP/garbage.db"
+expect usage 2 'unknown command' -- "$BIN/experience" frobnicate "$TMP/x.db"
+expect usage_export 2 'wrong arguments' -- "$BIN/experience" export "$TMP/x.db"
+expect bad_store 2 'bt_run: .*cannot' -- "$BIN/bt_run" --experience "$TMP/garbage.db" "$EXAMPLE"
+
+echo "adaptive_cli_test: $passes passed, $failures failed"
+[ "$failures" = 0 ]
