@@ -21,7 +21,7 @@ BENCH_CPU ?= 1
 DEB_PACKAGES := \
   build-essential cmake g++ make python3 \
   catkin libroscpp-dev pluginlib-dev librostest-dev python3-rostest rosout rosbash \
-  libtinyxml2-dev \
+  libtinyxml2-dev libsqlite3-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev clang-format util-linux
 
@@ -81,6 +81,7 @@ bench: build
 	done
 	@printf "%-28s " "hierarchical_1000"; taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bt_run --bench-load 200 ../shared/design/bench_trees/hierarchical_1000.xml
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_engine --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
 
 # libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
 # build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.
@@ -96,8 +97,11 @@ fuzz: $(SETUP_STAMP)
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/script.dict $(FUZZ_DIR)/corpus/script test/fuzz/script_parser_corpus
 
 run: build
-	@echo "== adaptive_bt demo: the simulator is not built yet, so this runs an example tree with bt_run =="
+	@echo "== adaptive_bt demo: the simulator is not built yet, so this runs example trees with bt_run =="
+	@echo "-- a condition monitor with scripted leaves (trace: tick, status, leaf events)"
 	$(BUILD_DIR)/bin/bt_run --trace trees/examples/monitored_task.xml
+	@echo "-- an adaptive task with stand-in strategies (its events on stderr, as JSON lines)"
+	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml
 
 format:
 	find core plugins tools test bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i

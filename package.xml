@@ -17,6 +17,7 @@
   <depend>pluginlib</depend>
   <build_depend>tinyxml2</build_depend>
   <exec_depend>tinyxml2</exec_depend>
+  <depend>sqlite3</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

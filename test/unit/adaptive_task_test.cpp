@@ -323,6 +323,32 @@ TEST(AdaptiveTask, RegraspReattemptsDoNotCount)
   EXPECT_THAT(r.exit_reason, HasSubstr("too many re-attempts"));
 }
 
+TEST(AdaptiveTask, AStrategysOwnPoseLimitAsksForARegraspThatDoesNotCount)
+{
+  // Low torque may turn the handle 1 rad per grasp (its own condition), less than its 1.57 rad
+  // motion: every low-torque attempt ends in a regrasp, none counts.
+  Harness h;
+  std::string low = replaceAll(kLowTorque, "load_joint=\"wrist\"", "load_joint=\"wrist\" pose_limit_rad=\"1.0\"");
+  Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1));
+  ASSERT_EQ(h.run(tree), NodeStatus::SUCCESS);
+  const TaskReport& r = *h.runtime->report("tighten");
+  int regrasps = 0;
+  for (const auto& a : r.attempts)
+    if (a.record.ended_by == "low_torque.pose_limit")
+    {
+      ++regrasps;
+      EXPECT_EQ(a.record.cause, ReattemptCause::REGRASP);
+      EXPECT_FALSE(a.counted);
+    }
+  EXPECT_GE(regrasps, 3);
+  EXPECT_EQ(r.counted_attempts, 1);  // max_attempts = 1 was enough
+  EXPECT_EQ(r.attempts.back().record.strategy, "high_torque");
+  // The pose limit is checked only while low torque runs: high torque turned further per grasp.
+  EXPECT_THAT(h.factory->expandToXml(
+                  valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1)),
+              HasSubstr("<ReactiveSequence name=\"low_torque.Conditions\" _successIf=\"tighten_strategy != 'low_torque'\">"));
+}
+
 TEST(AdaptiveTask, StrategySwitchToTheSameStrategyCounts)
 {
   // The fixed-order selector with only low torque: after the effort limit the "switch" would

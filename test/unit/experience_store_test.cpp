@@ -69,6 +69,20 @@ int64_t newTrial(ExperienceStore& store, int index = 0)
   return store.beginTrial({ "run", "tighten", "B", "needle_1", 7, index });
 }
 
+/// The message of the ExperienceStoreError that opening `path` throws ("" if it opens).
+std::string openError(const std::string& path)
+{
+  try
+  {
+    SqliteExperienceStore s(path);
+  }
+  catch (const ExperienceStoreError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
 double maxWrist(const std::vector<EffortBin>& bins)
 {
   double m = 0.0;
@@ -189,46 +203,20 @@ TEST(ExperienceStore, CorruptForeignAndNewerFilesGiveClearErrors)
   {
     std::ofstream(dir.file("garbage.db")) << std::string(8192, 'x');
   }
-  try
-  {
-    SqliteExperienceStore s(dir.file("garbage.db"));
-    FAIL();
-  }
-  catch (const ExperienceStoreError& e)
-  {
-    EXPECT_THAT(e.what(), HasSubstr("garbage.db"));
-    EXPECT_THAT(e.what(), HasSubstr("not a database"));
-  }
+  EXPECT_THAT(openError(dir.file("garbage.db")), HasSubstr("garbage.db"));
+  EXPECT_THAT(openError(dir.file("garbage.db")), HasSubstr("not a database"));
 
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(dir.file("foreign.db").c_str(), &db), SQLITE_OK);
   sqlite3_exec(db, "CREATE TABLE t(x)", nullptr, nullptr, nullptr);
   sqlite3_close(db);
-  try
-  {
-    SqliteExperienceStore s(dir.file("foreign.db"));
-    FAIL();
-  }
-  catch (const ExperienceStoreError& e)
-  {
-    EXPECT_THAT(e.what(), HasSubstr("not an adaptive_bt experience store"));
-  }
+  EXPECT_THAT(openError(dir.file("foreign.db")), HasSubstr("not an adaptive_bt experience store"));
 
-  {
-    SqliteExperienceStore s(dir.file("newer.db"));
-  }
+  EXPECT_EQ(openError(dir.file("newer.db")), "");  // creates it
   ASSERT_EQ(sqlite3_open(dir.file("newer.db").c_str(), &db), SQLITE_OK);
   sqlite3_exec(db, "PRAGMA user_version=99", nullptr, nullptr, nullptr);
   sqlite3_close(db);
-  try
-  {
-    SqliteExperienceStore s(dir.file("newer.db"));
-    FAIL();
-  }
-  catch (const ExperienceStoreError& e)
-  {
-    EXPECT_THAT(e.what(), HasSubstr("schema version 99, newer than this build reads (1)"));
-  }
+  EXPECT_THAT(openError(dir.file("newer.db")), HasSubstr("schema version 99, newer than this build reads (1)"));
 
   // A truncated database (a half-copied file).
   {

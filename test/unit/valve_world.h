@@ -121,6 +121,34 @@ struct ValveDevice : public DeviceStateSource
   std::shared_ptr<ValveWorld> world;
 };
 
+/// The device pose limit of a grasp: the handle may turn at most `pose_limit_rad` from where it
+/// was grasped; beyond that the strategy must let go and regrasp.
+class PoseLimitCondition : public Condition
+{
+public:
+  explicit PoseLimitCondition(std::shared_ptr<ValveWorld> w) : world_(std::move(w)) {}
+  ConditionKind kind() const override { return ConditionKind::STRATEGY; }
+
+protected:
+  void onConfigure(const ParameterMap& params, const ResourceRegistry&) override
+  {
+    limit_rad_ = params.require<double>("pose_limit_rad");
+  }
+  void onResetForAttempt() override { start_rad_ = world_->theta_rad; }
+  ConditionResult onCheck(const ConditionContext&) override
+  {
+    if (std::fabs(world_->theta_rad - start_rad_) <= limit_rad_)
+      return {};
+    return { false, "the handle turned beyond the grasp's range" };
+  }
+  ReattemptCause defaultReattemptCause() const override { return ReattemptCause::REGRASP; }
+
+private:
+  std::shared_ptr<ValveWorld> world_;
+  double limit_rad_ = 1.0;
+  double start_rad_ = 0.0;
+};
+
 /// A strategy stand-in: approach (overhead), then twist at a rate through at most
 /// max_twist_rad, loading one joint through a lever.
 class TestTwistStrategy : public Strategy
@@ -197,6 +225,15 @@ protected:
     joint_ = params.require<std::string>("load_joint") == "wrist" ? 0 : 1;
     lever_ = params.get<double>("lever", 1.0);
     direction_ = params.get<std::string>("direction", "close") == "close" ? 1.0 : -1.0;
+    pose_limit_rad_ = params.get<double>("pose_limit_rad", 0.0);
+  }
+  std::vector<OwnCondition> ownConditions() const override
+  {
+    if (pose_limit_rad_ <= 0.0)
+      return {};
+    ParameterMap p;
+    p.set("pose_limit_rad", formatDouble(pose_limit_rad_));
+    return { { "pose_limit", std::make_shared<PoseLimitCondition>(world_), p } };
   }
   void onRegisterNodes(NodeFactory& factory) override
   {
@@ -215,6 +252,7 @@ private:
   int joint_ = 0;
   double lever_ = 1.0;
   double direction_ = 1.0;
+  double pose_limit_rad_ = 0.0;
 };
 
 /// Task condition: the valve is tight (ground truth of the stand-in world).

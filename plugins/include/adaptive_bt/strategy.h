@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "adaptive_bt/condition.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/plugin_base.h"
 
@@ -23,6 +24,16 @@ struct NominalTiming
   double attempt_duration_s = 10.0;  ///< one attempt, setup to retract
   double progress_per_attempt = 1.0;  ///< task-state change of one full attempt (e.g. rad)
   double overhead_s = 5.0;            ///< approach + grasp + retract: the cost of a switch
+};
+
+/// A condition a strategy brings: checked only while that strategy runs (e.g. the device pose
+/// limit of its grasp, which asks for a regrasp). The runtime initializes it with `params` and
+/// the host's resources and names it "<strategy>.<name>".
+struct OwnCondition
+{
+  std::string name;
+  std::shared_ptr<Condition> condition;
+  ParameterMap params;
 };
 
 /// A continuous strategy parameter (the groceries speed factor `a ∈ [a_L, a_H(s)]`).
@@ -67,8 +78,12 @@ public:
   virtual std::string subtreeXml() const = 0;
   /// ID of the strategy's main subtree; default "Strategy.<name>".
   virtual std::string subtreeId() const { return "Strategy." + name(); }
-  /// Condition node elements (XML text, zero or more) checked only while this strategy runs,
-  /// e.g. `<CheckCondition condition="low_torque_pose_limit"/>`. Default: none.
+  /// Strategy conditions checked only while this strategy runs (see OwnCondition). Called
+  /// once at load, after initialize(). Default: none.
+  virtual std::vector<OwnCondition> ownConditions() const { return {}; }
+  /// Further condition node elements (XML text, zero or more) checked only while this
+  /// strategy runs, e.g. `<CheckCondition condition="shared_pose_limit"/>` naming an existing
+  /// instance. Default: none.
   virtual std::string conditionsXml() const { return {}; }
 
   /// Safe per-joint effort limits. Read by the selector and by EffortLimitCondition; must be

@@ -168,6 +168,7 @@ struct AdaptiveRuntime::Impl
     std::vector<std::string> strategies;
     std::vector<std::string> task_conditions;
     std::vector<std::string> strategy_conditions;
+    std::vector<std::string> own_conditions;  // the strategies' own, "<strategy>.<name>"
     std::string selector;
     std::string estimator;
     double window_lo = 0.0;
@@ -480,6 +481,8 @@ struct AdaptiveRuntime::Impl
     for (const auto& c : s.task_conditions)
       conditions.at(c).plugin->resetForAttempt();
     for (const auto& c : s.strategy_conditions)
+      conditions.at(c).plugin->resetForAttempt();
+    for (const auto& c : s.own_conditions)
       conditions.at(c).plugin->resetForAttempt();
     strategy_out = choice.strategy;
     parameter_out = choice.parameter;
@@ -992,7 +995,7 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
     throw fail(e.line, "<AdaptiveTask> needs a name that is an identifier (letters, digits, _), found '" +
                            (name ? *name : std::string()) + "'");
   s.name = *name;
-  s.where = file + ":" + std::to_string(e.line);
+  s.where = (file.empty() ? std::string("<text>") : file) + ":" + std::to_string(e.line);
   try
   {
     if (const std::string* v = e.attribute("max_attempts"))
@@ -1179,6 +1182,7 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
   for (const auto& c : s.strategy_conditions)
     strategy_conditions.children.push_back(element("CheckCondition", e, { taskAttr, { "condition", c } }));
   XmlElement database = element("Sequence", e, { { "name", T + ".StrategyDatabase" } });
+  std::vector<std::string> own_condition_names;
   for (const auto& sn : s.strategies)
   {
     const Strategy& st = *strategies.at(sn).plugin;
@@ -1187,6 +1191,34 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
     // flag when it is halted, so after a preemption it would tick the previous strategy
     // again without re-checking; _successIf is re-evaluated whenever the node is idle.
     const std::string not_selected = strategy_key + " != '" + sn + "'";
+    XmlElement own_conditions =
+        element("ReactiveSequence", e, { { "name", sn + ".Conditions" }, { "_successIf", not_selected } });
+    for (const OwnCondition& oc : st.ownConditions())
+    {
+      const std::string instance = sn + "." + oc.name;
+      if (!oc.condition)
+        throw fail(e.line, st.describe() + ": its own condition '" + oc.name + "' is null");
+      if (!conditions.count(instance))
+      {
+        try
+        {
+          if (!oc.condition->isInitialized())
+            oc.condition->initialize(instance, st.type() + "#" + oc.name, oc.params, *resources);
+        }
+        catch (const std::exception& ex)
+        {
+          throw fail(e.line, ex.what());
+        }
+        if (oc.condition->kind() != ConditionKind::STRATEGY)
+          throw fail(e.line, st.describe() + ": its own condition '" + oc.name + "' must be a strategy condition");
+        conditions[instance] = { oc.condition, st.type() + "#" + oc.name, oc.params };
+      }
+      own_conditions.children.push_back(element("CheckCondition", e, { taskAttr, { "condition", instance } }));
+      if (std::find(s.strategy_conditions.begin(), s.strategy_conditions.end(), instance) == s.strategy_conditions.end())
+        own_condition_names.push_back(instance);
+    }
+    if (!own_conditions.children.empty())
+      strategy_conditions.children.push_back(std::move(own_conditions));
     const std::string own = st.conditionsXml();
     if (!own.empty())
     {
@@ -1214,6 +1246,11 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
                                           { "strategy", sn },
                                           { "parameter", "{" + parameter_key + "}" } }));
   }
+  // Own conditions are reset at each attempt like the task's.
+  auto& stored = tasks[s.name];
+  for (const auto& n : own_condition_names)
+    if (std::find(stored.own_conditions.begin(), stored.own_conditions.end(), n) == stored.own_conditions.end())
+      stored.own_conditions.push_back(n);
   XmlElement guarded = element("ReactiveSequence", e, { { "name", T + ".GuardedStrategy" } });
   guarded.children.push_back(std::move(strategy_conditions));
   guarded.children.push_back(std::move(database));
