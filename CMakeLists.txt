@@ -20,12 +20,14 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(tinyxml2 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest)
   catkin_package(
-    INCLUDE_DIRS core/include plugins/include conditions/include strategies/include
-    LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_plugins
+    INCLUDE_DIRS core/include plugins/include conditions/include strategies/include sim/include
+    LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
     CATKIN_DEPENDS roscpp pluginlib)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
@@ -57,6 +59,20 @@ add_library(adaptive_bt_experience
   core/src/experience/attempt_record.cpp
   core/src/experience/sqlite_experience_store.cpp)
 target_link_libraries(adaptive_bt_experience PUBLIC adaptive_bt_core PRIVATE SQLite::SQLite3)
+
+#-------------------------------------------------------------------------------------- sim
+# ROS-free simulator: the Z1 arm, the compliant base, devices, objects, faults.
+add_library(adaptive_bt_sim
+  sim/src/arm_model.cpp
+  sim/src/compliant_base.cpp
+  sim/src/estop.cpp
+  sim/src/grocery_item.cpp
+  sim/src/scene.cpp
+  sim/src/simulator.cpp
+  sim/src/trajectory_executor.cpp
+  sim/src/valve.cpp)
+target_include_directories(adaptive_bt_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
+target_link_libraries(adaptive_bt_sim PUBLIC Eigen3::Eigen PRIVATE ${YAML_CPP_LIBRARIES})
 
 #------------------------------------------------------------------------- adaptive layer
 # ROS-free: the plugin API (header-only), the adaptive runtime and the plugins we ship.
@@ -137,6 +153,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)
   target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
 
+  # The simulator (ROS-free).
+  abt_add_unit_test(sim_test test/unit/sim_test.cpp)
+  target_link_libraries(sim_test adaptive_bt_sim)
+
   # The adaptive layer (ROS-free).
   abt_add_unit_test(experience_store_test test/unit/experience_store_test.cpp)
   target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)
@@ -199,6 +219,10 @@ if(ADAPTIVE_BT_BENCH)
     set_target_properties(bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     target_compile_definitions(bench_engine PRIVATE
       ABT_BENCH_TREES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/design/bench_trees")
+    add_executable(bench_sim bench/bench_sim.cpp)
+    target_link_libraries(bench_sim adaptive_bt_sim benchmark::benchmark)
+    target_compile_definitions(bench_sim PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    set_target_properties(bench_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     add_executable(bench_adaptive bench/bench_adaptive.cpp)
     target_link_libraries(bench_adaptive adaptive_bt_adaptive benchmark::benchmark)
     set_target_properties(bench_adaptive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -218,11 +242,11 @@ endif()
 
 #------------------------------------------------------------------------------------ install
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
-  install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_plugins
+  install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
   install(TARGETS bt_run experience RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ sim/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

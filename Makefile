@@ -21,7 +21,7 @@ BENCH_CPU ?= 1
 DEB_PACKAGES := \
   build-essential cmake g++ make python3 \
   catkin libroscpp-dev pluginlib-dev librostest-dev python3-rostest rosout rosbash \
-  libtinyxml2-dev libsqlite3-dev \
+  libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev clang-format util-linux
 
@@ -82,6 +82,7 @@ bench: build
 	@printf "%-28s " "hierarchical_1000"; taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bt_run --bench-load 200 ../shared/design/bench_trees/hierarchical_1000.xml
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_engine --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
 
 # libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
 # build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.

@@ -18,6 +18,8 @@
   <build_depend>tinyxml2</build_depend>
   <exec_depend>tinyxml2</exec_depend>
   <depend>sqlite3</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -1,0 +1,16 @@
+# The needle valve on a wall in front of the robot; its stem points back at the robot.
+dt_s: 0.002
+seed: 1
+base:
+  pose: [0, 0, 0.5, 0]
+  arm_mount_m: [0.25, 0, 0.12]
+  linear_compliance_m_per_n: 1.5e-4
+  angular_compliance_rad_per_nm: 8.0e-4
+arm:
+  q_initial: [0, 1.5, -1.0, -0.54, 0, 0]
+sensors: {effort_noise_nm: 0.02, position_noise_rad: 0.0001, grasp_offset_m: 0.002}
+valves:
+  - file: ../devices/needle_valve.yaml
+    hub: [0.85, 0.0, 0.95]
+    axis: [-1, 0, 0]
+    rotation_from_closed_rad: 6.0

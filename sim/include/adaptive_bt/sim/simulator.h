@@ -1,0 +1,233 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/sim/arm_model.h"
+#include "adaptive_bt/sim/compliant_base.h"
+#include "adaptive_bt/sim/estop.h"
+#include "adaptive_bt/sim/grocery_item.h"
+#include "adaptive_bt/sim/trajectory_executor.h"
+#include "adaptive_bt/sim/valve.h"
+
+namespace adaptive_bt::sim
+{
+/// A modelled fault, active from start_s for duration_s (simulated time).
+struct Fault
+{
+  enum class Type
+  {
+    EFFORT_SPIKE,         ///< adds `magnitude` N·m to the effort reading of `joint` (-1: all)
+    STALE_JOINT_STATE,    ///< readings freeze (values and stamp)
+    MISSING_JOINT_STATE,  ///< no reading is published
+    NAN_READING,          ///< effort and position of `joint` (-1: all) read NaN
+    PERCEPTION_DROPOUT,   ///< perception sees nothing
+    PLANNER_FAILURE,      ///< planning fails
+    BASE_PUSH,            ///< `wrench` pushes the base
+  };
+  Type type = Type::EFFORT_SPIKE;
+  double start_s = 0.0;
+  double duration_s = 0.0;
+  int joint = -1;
+  double magnitude = 0.0;
+  Vector6d wrench = Vector6d::Zero();
+};
+Fault::Type faultTypeFromString(const std::string& text);
+
+/// A valve in the scene. Closing is a right-handed rotation about `axis_world`.
+struct ValveSpec
+{
+  ValveParams params;
+  Eigen::Vector3d hub_world = Eigen::Vector3d::Zero();  ///< the handle's hub (grasp point head-on)
+  Eigen::Vector3d axis_world = Eigen::Vector3d::UnitZ();
+  double rotation_from_closed_rad = 3.14;
+};
+
+/// An e-stop: `cap_world` is the centre of the top of the head when released; pressing moves
+/// along −axis_out_world.
+struct EStopSpec
+{
+  EStopParams params;
+  Eigen::Vector3d cap_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_out_world = Eigen::Vector3d::UnitZ();
+  bool latched = false;
+};
+
+struct ItemSpec
+{
+  GroceryParams params;
+  Eigen::Isometry3d pose_world = Eigen::Isometry3d::Identity();
+};
+
+struct SensorParams
+{
+  double effort_noise_nm = 0.02;      ///< standard deviation of each effort reading
+  double position_noise_rad = 1e-4;
+  double grasp_offset_m = 0.002;      ///< standard deviation of where a grasp lands
+};
+
+/// Everything that defines a simulated world; loadScene() reads it from YAML.
+struct SceneConfig
+{
+  ArmModel arm = ArmModel::z1();
+  BaseParams base;
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q_initial;  ///< default: the Z1's "forward" pose
+  std::vector<ValveSpec> valves;
+  std::vector<EStopSpec> estops;
+  std::vector<ItemSpec> items;
+  SensorParams sensors;
+  std::vector<Fault> faults;
+  double dt_s = 0.002;              ///< the control period (the Z1's 500 Hz)
+  double servo_gain_per_s = 40.0;   ///< position-error gain of the joint servo
+  double acceleration_limit_rad_s2 = 15.0;  ///< per joint (an estimate; the SDK gives none)
+  double grasp_tolerance_m = 0.015;
+  double jaw_lever_m = 0.055;       ///< gripper torque -> fingertip force
+  uint64_t seed = 1;
+};
+
+/// A timestamped simulator event (damage, grasp, latch, slip, fault).
+struct SimEvent
+{
+  double time_s;
+  std::string type;
+  std::string text;
+};
+
+/// The simulated robot and its world, stepped in lockstep: one step() advances simulated time
+/// by the control period. Deterministic for a scene and seed.
+///
+/// Each step: the trajectory executor gives the joint setpoint; the joint servo proposes the
+/// next joint positions within velocity and position limits; the grasped device or object
+/// answers with the wrench it would exert at that configuration (quasi-static coupling, so a
+/// stiff seat or end stop stays stable at 2 ms); the joint efforts are gravity plus −Jᵀw plus
+/// joint friction; if one exceeds its hard limit the actuator is overloaded (a damage event),
+/// the arm stops and the goal aborts; else the motion and the device state are committed.
+/// The compliant base then deflects under the wrench, which moves the real end effector away
+/// from the planned one. Readings get seeded noise and the scheduled faults.
+class Simulator
+{
+public:
+  struct JointReading
+  {
+    double stamp_s = -1.0;
+    std::vector<std::string> names;
+    Eigen::VectorXd position_rad;
+    Eigen::VectorXd velocity_rad_s;
+    Eigen::VectorXd effort_nm;
+    bool published = false;  ///< false while a MISSING_JOINT_STATE fault holds
+  };
+  enum class GraspKind
+  {
+    NONE,
+    VALVE_HEAD_ON,
+    VALVE_SIDE,
+    ESTOP,
+    ITEM,
+  };
+
+  explicit Simulator(SceneConfig config);
+
+  void step();
+  /// Steps until `seconds` of simulated time have passed.
+  void stepFor(double seconds);
+  double now() const { return time_s_; }
+  double dt() const { return config_.dt_s; }
+  uint64_t steps() const { return steps_; }
+  const SceneConfig& config() const { return config_; }
+  const ArmModel& arm() const { return config_.arm; }
+
+  // Arm ------------------------------------------------------------------------------------
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& qd() const { return qd_; }
+  /// True joint efforts (no noise, no faults), N·m; the gripper is last.
+  const Eigen::VectorXd& effort() const { return effort_; }
+  /// What the joint-state sensor reports (noise, faults, timestamp).
+  const JointReading& reading() const { return reading_; }
+  TrajectoryExecutor& executor() { return executor_; }
+  /// Starts a joint trajectory from the current configuration; "" or why it was rejected.
+  std::string startTrajectory(const std::vector<TrajectoryPoint>& points);
+
+  /// Gripper: close (grasping whatever is between the jaws) or open, with a torque limit.
+  void commandGripper(bool close, double max_effort_nm);
+  double gripperAngle() const { return gripper_rad_; }
+  double gripForceN() const;
+
+  /// The arm's mount in the world (nominal: where the base controller holds it).
+  Eigen::Isometry3d armBaseWorld() const { return base_.nominalMount(); }
+  /// Tool pose if the base did not deflect (what a planner expects) and as it really is.
+  Eigen::Isometry3d plannedToolPoseWorld() const;
+  Eigen::Isometry3d toolPoseWorld() const;
+  double endEffectorDeviationM() const;
+
+  GraspKind graspKind() const { return grasp_.kind; }
+  const std::string& graspedName() const { return grasp_.name; }
+
+  // World ----------------------------------------------------------------------------------
+  CompliantBase& base() { return base_; }
+  Valve& valve(const std::string& name);
+  EStop& estop(const std::string& name);
+  GroceryItem& item(const std::string& name);
+  const ValveSpec& valveSpec(const std::string& name) const;
+  const EStopSpec& estopSpec(const std::string& name) const;
+
+  // Faults and events ----------------------------------------------------------------------
+  void injectFault(const Fault& fault);
+  bool perceptionDropout() const { return faultActive(Fault::Type::PERCEPTION_DROPOUT); }
+  bool plannerFailure() const { return faultActive(Fault::Type::PLANNER_FAILURE); }
+  int damageEvents() const { return damage_events_; }
+  const std::vector<SimEvent>& events() const { return events_; }
+
+private:
+  struct Grasp
+  {
+    GraspKind kind = GraspKind::NONE;
+    std::string name;
+    size_t index = 0;
+    Eigen::Quaterniond tool_orientation_at_grasp;
+    double device_angle_at_grasp = 0.0;
+    double lever_m = 0.0;
+  };
+
+  bool faultActive(Fault::Type type, int joint = -2) const;
+  void tryGrasp();
+  double twistAbout(const Eigen::Quaterniond& now, const Eigen::Vector3d& axis) const;
+  void updateReading();
+  void log(const std::string& type, const std::string& text);
+
+  SceneConfig config_;
+  CompliantBase base_;
+  TrajectoryExecutor executor_;
+  std::vector<Valve> valves_;
+  std::vector<EStop> estops_;
+  std::vector<GroceryItem> items_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_normal_{ 0.0, 1.0 };
+
+  double time_s_ = 0.0;
+  uint64_t steps_ = 0;
+  Eigen::VectorXd q_, qd_, q_hold_, effort_;
+  Eigen::Vector3d tool_velocity_world_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tool_position_world_ = Eigen::Vector3d::Zero();
+  // Per-step buffers, sized once: a step allocates nothing.
+  std::vector<Eigen::Isometry3d> frames_;
+  Eigen::VectorXd q_des_, qd_des_, qd_cmd_, q_next_, demand_, wrench_torques_;
+  Eigen::Vector3d tool_accel_world_ = Eigen::Vector3d::Zero();
+  Vector6d mount_wrench_world_ = Vector6d::Zero();
+  double gripper_rad_ = -1.5708;  // open
+  bool gripper_close_ = false;
+  double gripper_max_effort_nm_ = 10.0;
+  double gripper_effort_nm_ = 0.0;
+  Grasp grasp_;
+  JointReading reading_;
+  std::vector<Fault> faults_;
+  std::vector<bool> fault_started_;
+  int damage_events_ = 0;
+  std::vector<SimEvent> events_;
+};
+
+}  // namespace adaptive_bt::sim
