@@ -24,11 +24,15 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
-  find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest)
+  find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
+    sensor_msgs std_msgs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
+  add_message_files(FILES JointTrajectoryPoint.msg)
+  add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action)
+  generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
   catkin_package(
     INCLUDE_DIRS core/include plugins/include conditions/include strategies/include sim/include
     LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
-    CATKIN_DEPENDS roscpp pluginlib)
+    CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs message_runtime)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
   set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -97,6 +101,12 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     plugins/src/test_leaves_library.cpp)
   target_include_directories(adaptive_bt_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
   target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_adaptive ${catkin_LIBRARIES})
+
+  # The hardware nodelet (and the simulator as its Hardware backend), loaded into a manager.
+  add_library(adaptive_bt_nodelets nodelets/hardware/hardware_nodelet.cpp nodelets/hardware/sim_hardware.cpp)
+  target_include_directories(adaptive_bt_nodelets PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(adaptive_bt_nodelets adaptive_bt_adaptive adaptive_bt_sim ${catkin_LIBRARIES})
+  add_dependencies(adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
   add_executable(bt_run tools/bt_run.cpp)
   target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
@@ -202,6 +212,14 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     set_tests_properties(bt_run_plugins_test PROPERTIES
       FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
 
+    # The hardware nodelet in a manager: joint states, /clock, tf, the arm action.
+    add_rostest_gtest(hardware_rostest test/integration/hardware_nodelet.test test/integration/hardware_rostest.cpp)
+    target_include_directories(hardware_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+    target_link_libraries(hardware_rostest ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(hardware_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_nodelet.test PROPERTIES
+      ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
     target_link_libraries(plugin_rostest adaptive_bt_plugins GTest::gtest)
@@ -243,6 +261,7 @@ endif()
 #------------------------------------------------------------------------------------ install
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
+    adaptive_bt_nodelets
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -21,6 +21,10 @@ BENCH_CPU ?= 1
 DEB_PACKAGES := \
   build-essential cmake g++ make python3 \
   catkin libroscpp-dev pluginlib-dev librostest-dev python3-rostest rosout rosbash \
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools libactionlib-dev libactionlib-msgs-dev \
+  python3-actionlib-msgs libsensor-msgs-dev libstd-msgs-dev libgeometry-msgs-dev \
+  libtf2-ros-dev libtf2-eigen-dev ros-message-generation ros-std-msgs ros-actionlib-msgs \
+  ros-geometry-msgs ros-sensor-msgs ros-rosgraph-msgs \
   libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev clang-format util-linux

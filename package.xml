@@ -15,6 +15,17 @@
 
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
+  <depend>nodelet</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
   <build_depend>tinyxml2</build_depend>
   <exec_depend>tinyxml2</exec_depend>
   <depend>sqlite3</depend>
@@ -26,5 +37,6 @@
 
   <export>
     <adaptive_bt plugin="${prefix}/plugin_description.xml"/>
+    <nodelet plugin="${prefix}/plugin_description.xml"/>
   </export>
 </package>

@@ -1,4 +1,5 @@
 <!-- Plugins shipped with adaptive_bt. Lookup names are adaptive_bt/<ClassName>. -->
+<class_libraries>
 <library path="lib/libadaptive_bt_plugins">
   <class name="adaptive_bt/TestLeavesLibrary" type="adaptive_bt::TestLeavesLibrary" base_class_type="adaptive_bt::NodeLibrary">
     <description>The scripted test leaves of bt_run (TestAction, TestCondition, TestHasKey) as a node library.</description>
@@ -25,3 +26,12 @@
     <description>A strategy whose subtree is a BehaviorTree of the document, built from registered node types.</description>
   </class>
 </library>
+<library path="lib/libadaptive_bt_nodelets">
+  <class name="adaptive_bt/HardwareNodelet" type="adaptive_bt::nodelets::HardwareNodelet" base_class_type="nodelet::Nodelet">
+    <description>Runs a Hardware backend at its control rate and serves joint states, tf, /clock and the arm, gripper and base actions.</description>
+  </class>
+  <class name="adaptive_bt/SimHardware" type="adaptive_bt::nodelets::SimHardware" base_class_type="adaptive_bt::Hardware">
+    <description>The simulated Z1 on its quadruped base, with devices and objects from a scene YAML, as Hardware.</description>
+  </class>
+</library>
+</class_libraries>

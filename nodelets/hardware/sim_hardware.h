@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+
+#include "adaptive_bt/hardware.h"
+#include "adaptive_bt/sim/simulator.h"
+
+namespace adaptive_bt::nodelets
+{
+/// The simulator as hardware (`adaptive_bt/SimHardware`).
+/// \code
+///   scene: /path/to/scene.yaml     (required)
+///   seed: 1                        overrides the scene's seed when given
+/// \endcode
+class SimHardware : public Hardware
+{
+public:
+  double controlPeriodS() const override { return sim_->dt(); }
+  bool isSimulated() const override { return true; }
+  void read(HardwareState& state) override;
+  void write() override { sim_->step(); }
+  std::string startTrajectory(const std::vector<std::string>& joint_names,
+                              const std::vector<std::vector<double>>& positions,
+                              const std::vector<double>& times_from_start_s) override;
+  void stopTrajectory() override;
+  TrajectoryStatus trajectoryStatus() const override;
+  void commandGripper(bool close, double max_effort_nm) override { sim_->commandGripper(close, max_effort_nm); }
+  bool isGrasping() const override { return sim_->graspKind() != sim::Simulator::GraspKind::NONE; }
+  double gripperPosition() const override { return sim_->gripperAngle(); }
+  double navigateTo(double x_m, double y_m, double yaw_rad) override;
+  bool isNavigating() const override { return sim_->base().isWalking(); }
+  std::vector<NamedFrame> frames() const override;
+
+  sim::Simulator& simulator() { return *sim_; }
+
+protected:
+  void onInitialize(const ParameterMap& params, const ResourceRegistry& resources) override;
+
+private:
+  std::unique_ptr<sim::Simulator> sim_;
+};
+
+}  // namespace adaptive_bt::nodelets
