@@ -15,6 +15,8 @@
 #include <thread>
 
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
+#include "adaptive_bt/GripperCommandAction.h"
+#include "adaptive_bt/NavigateBaseAction.h"
 
 namespace
 {
@@ -168,6 +170,35 @@ TEST(HardwareNodelet, ArmStopsWhenTheHeartbeatStops)
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED);
   EXPECT_EQ(client.getResult()->error_code, adaptive_bt::ExecuteJointTrajectoryResult::HEARTBEAT_LOST);
   g_heartbeat = true;
+}
+
+TEST(HardwareNodelet, GripperAndBaseActions)
+{
+  actionlib::SimpleActionClient<adaptive_bt::GripperCommandAction> gripper("gripper/command", true);
+  ASSERT_TRUE(gripper.waitForServer(ros::Duration(20.0)));
+  adaptive_bt::GripperCommandGoal close;
+  close.close = true;
+  close.max_effort = 5.0;
+  gripper.sendGoal(close);
+  ASSERT_TRUE(gripper.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_FALSE(gripper.getResult()->grasped);  // nothing between the jaws here
+  EXPECT_NEAR(last().position[6], 0.0, 1e-3);  // closed (the reading has 1e-4 rad of noise)
+  close.max_effort = std::nan("");
+  gripper.sendGoal(close);
+  ASSERT_TRUE(gripper.waitForResult(ros::Duration(5.0)));
+  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::REJECTED);
+
+  actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction> base("base/navigate", true);
+  ASSERT_TRUE(base.waitForServer(ros::Duration(20.0)));
+  adaptive_bt::NavigateBaseGoal goal;
+  goal.x = 0.3;
+  goal.y = 0.0;
+  goal.yaw = 0.0;
+  base.sendGoal(goal);
+  ASSERT_TRUE(base.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(base.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_NEAR(base.getResult()->duration, 0.3 / 0.3, 1e-6);  // 0.3 m at 0.3 m/s
 }
 
 int main(int argc, char** argv)
