@@ -85,6 +85,8 @@ add_library(adaptive_bt_adaptive
   plugins/src/adaptive/builtin_plugins.cpp
   plugins/src/selectors/cost_minimizing_selector.cpp
   plugins/src/selectors/fixed_order_selector.cpp
+  plugins/src/estimators/button_state_estimator.cpp
+  plugins/src/estimators/object_weight_estimator.cpp
   plugins/src/estimators/valve_rotation_estimator.cpp
   conditions/src/effort_limit_condition.cpp)
 target_include_directories(adaptive_bt_adaptive PUBLIC

@@ -102,7 +102,7 @@ fuzz: $(SETUP_STAMP)
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/script.dict $(FUZZ_DIR)/corpus/script test/fuzz/script_parser_corpus
 
 run: build
-	@echo "== adaptive_bt demo: the simulator is not built yet, so this runs example trees with bt_run =="
+	@echo "== adaptive_bt demo: the tasks are not wired to the simulator yet (next milestone), so this runs example trees with bt_run =="
 	@echo "-- a condition monitor with scripted leaves (trace: tick, status, leaf events)"
 	$(BUILD_DIR)/bin/bt_run --trace trees/examples/monitored_task.xml
 	@echo "-- an adaptive task with stand-in strategies (its events on stderr, as JSON lines)"

@@ -14,3 +14,7 @@ valves:
     hub: [0.85, 0.0, 0.95]
     axis: [-1, 0, 0]
     rotation_from_closed_rad: 6.0
+    rotation_known: false
+tags:
+  # Marks the valve's unrotated handle pose for perception; on the wall beside the hub.
+  - {id: 3, size_m: 0.04, position: [0.85, 0.07, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}

@@ -243,6 +243,7 @@ SceneConfig loadScene(const std::string& path)
     spec.hub_world = r.vec3("hub", spec.hub_world);
     spec.axis_world = r.vec3("axis", spec.axis_world);
     spec.rotation_from_closed_rad = r.get<double>("rotation_from_closed_rad", spec.rotation_from_closed_rad);
+    spec.rotation_known = r.get<bool>("rotation_known", spec.rotation_known);
     spec.params = fromFileWithOverrides(r, dir, readValve, ValveParams());
     r.checkAllKnown();
     if (spec.axis_world.norm() < 1e-9)
@@ -272,6 +273,35 @@ SceneConfig loadScene(const std::string& path)
     spec.params = fromFileWithOverrides(r, dir, readGrocery, GroceryParams());
     r.checkAllKnown();
     c.items.push_back(spec);
+  }
+  i = 0;
+  for (const auto& t : list("tags"))
+  {
+    Reader r(t, path + ": tags[" + std::to_string(i++) + "]");
+    AprilTagSpec tag;
+    tag.id = r.get<int>("id", -1);
+    if (tag.id < 0 || tag.id > 586)
+      throw std::runtime_error(r.where() + ": 'id' must be a tag36h11 id, 0 to 586");
+    tag.size_m = r.positive("size_m", tag.size_m);
+    const Eigen::Vector3d rpy = r.vec3("rpy", Eigen::Vector3d::Zero());
+    tag.pose_world = Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) *
+                     Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    tag.attached_to = r.get<std::string>("attached_to", "");
+    r.checkAllKnown();
+    c.tags.push_back(tag);
+  }
+  {
+    YAML::Node b = root.child("basket");
+    if (b.IsDefined() && !b.IsNull())
+    {
+      Reader r(b, path + ": basket");
+      c.basket.present = true;
+      c.basket.position_world = r.vec3("position", c.basket.position_world);
+      c.basket.size_m = r.vec3("size_m", c.basket.size_m);
+      r.checkAllKnown();
+    }
   }
   i = 0;
   for (const auto& f : list("faults"))

@@ -532,8 +532,18 @@ TEST(Scene, LoadsTheShippedSceneAndRejectsBadKeys)
   EXPECT_EQ(c.valves[0].params.name, "needle_valve");
   EXPECT_NEAR(c.valves[0].params.seat_contact_rad, 30 * M_PI / 180, 1e-12);
   EXPECT_NEAR(c.valves[0].rotation_from_closed_rad, 6.0, 1e-12);
+  EXPECT_FALSE(c.valves[0].rotation_known);
+  ASSERT_EQ(c.tags.size(), 1u);
+  EXPECT_EQ(c.tags[0].attached_to, "needle_valve");
   for (const char* f : { "needle_valve", "globe_valve" })
     EXPECT_NO_THROW(loadValveParams(dir + "/devices/" + f + ".yaml"));
+  for (const char* f : { "groceries", "estop", "globe_valve" })
+    EXPECT_NO_THROW(Simulator(loadScene(dir + "/scenes/" + f + ".yaml"))) << f;
+  const SceneConfig groceries = loadScene(dir + "/scenes/groceries.yaml");
+  EXPECT_EQ(groceries.items.size(), 4u);
+  EXPECT_EQ(groceries.tags.size(), 4u);
+  EXPECT_TRUE(groceries.basket.contains(groceries.basket.position_world + Eigen::Vector3d(0.1, 0.05, 0.02)));
+  EXPECT_FALSE(groceries.basket.contains(groceries.basket.position_world + Eigen::Vector3d(0.2, 0, 0.02)));
   EXPECT_NO_THROW(loadEStopParams(dir + "/devices/estop.yaml"));
   for (const char* f : { "plastic_bottle", "juice_box", "orange", "toy_banana" })
     EXPECT_NO_THROW(loadGroceryParams(dir + "/devices/" + std::string(f) + ".yaml"));
@@ -559,6 +569,8 @@ TEST(Scene, LoadsTheShippedSceneAndRejectsBadKeys)
   {
     EXPECT_THAT(e.what(), HasSubstr("unknown key 'sede'"));
   }
+  std::ofstream(bad) << "tags:\n  - {id: 900}\n";
+  EXPECT_THROW(loadScene(bad), std::runtime_error);
   std::ofstream(bad) << "faults:\n  - {type: gremlins}\n";
   EXPECT_THROW(loadScene(bad), std::runtime_error);
 }

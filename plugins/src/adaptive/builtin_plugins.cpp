@@ -1,6 +1,8 @@
 #include "adaptive_bt/builtin_plugins.h"
 
 #include "adaptive_bt/conditions/effort_limit_condition.h"
+#include "adaptive_bt/estimators/button_state_estimator.h"
+#include "adaptive_bt/estimators/object_weight_estimator.h"
 #include "adaptive_bt/estimators/valve_rotation_estimator.h"
 #include "adaptive_bt/selectors/cost_minimizing_selector.h"
 #include "adaptive_bt/selectors/fixed_order_selector.h"

@@ -19,11 +19,14 @@ namespace adaptive_bt::sim
 ///   sensors: {effort_noise_nm: 0.02, position_noise_rad: 0.0001, grasp_offset_m: 0.002}
 ///   valves:
 ///     - {file: ../devices/needle_valve.yaml, hub: [0.7, 0, 0.45], axis: [1, 0, 0],
-///        rotation_from_closed_rad: 6.0, stiffness_scale: 1}
+///        rotation_from_closed_rad: 6.0, rotation_known: false, stiffness_scale: 1}
 ///   estops:
 ///     - {file: ../devices/estop.yaml, cap: [0.6, 0.2, 0.4], axis_out: [0, 0, 1], latched: false}
 ///   items:
 ///     - {file: ../devices/orange.yaml, position: [0.5, -0.2, 0.3]}
+///   tags:
+///     - {id: 3, size_m: 0.04, position: [0.85, 0.06, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}
+///   basket: {position: [0.4, -0.35, 0.3], size_m: [0.3, 0.2, 0.12]}
 ///   faults:
 ///     - {type: effort_spike, start_s: 3.0, duration_s: 0.05, joint: 5, magnitude_nm: 40}
 ///     - {type: base_push, start_s: 5.0, duration_s: 0.5, wrench: [30, 0, 0, 0, 0, 0]}

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <random>
@@ -45,6 +46,35 @@ struct ValveSpec
   Eigen::Vector3d hub_world = Eigen::Vector3d::Zero();  ///< the handle's hub (grasp point head-on)
   Eigen::Vector3d axis_world = Eigen::Vector3d::UnitZ();
   double rotation_from_closed_rad = 3.14;
+  /// Whether the robot is told the required rotation (an accurate initial task state) or
+  /// must start from a default guess; the simulator itself always knows the truth.
+  bool rotation_known = false;
+};
+
+/// An AprilTag (tag36h11) the wrist camera can see: `pose_world` is the tag's frame (x right,
+/// y down as drawn, z into the tag), `size_m` the edge of its black square.
+struct AprilTagSpec
+{
+  int id = 0;
+  double size_m = 0.04;
+  Eigen::Isometry3d pose_world = Eigen::Isometry3d::Identity();
+  std::string attached_to;  ///< device or item name it marks ("" for the scene)
+};
+
+/// Where packed groceries go: an open box, `size_m` inner dimensions, centred at
+/// `position_world` (its floor).
+struct BasketSpec
+{
+  bool present = false;
+  Eigen::Vector3d position_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size_m{ 0.3, 0.2, 0.12 };
+
+  bool contains(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d d = p - position_world;
+    return present && std::fabs(d.x()) <= size_m.x() / 2 && std::fabs(d.y()) <= size_m.y() / 2 && d.z() >= -1e-6 &&
+           d.z() <= size_m.z();
+  }
 };
 
 /// An e-stop: `cap_world` is the centre of the top of the head when released; pressing moves
@@ -80,6 +110,8 @@ struct SceneConfig
   std::vector<ValveSpec> valves;
   std::vector<EStopSpec> estops;
   std::vector<ItemSpec> items;
+  std::vector<AprilTagSpec> tags;
+  BasketSpec basket;
   SensorParams sensors;
   std::vector<Fault> faults;
   double dt_s = 0.002;              ///< the control period (the Z1's 500 Hz)

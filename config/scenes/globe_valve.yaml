@@ -1,0 +1,9 @@
+# The DN40 globe valve, its handwheel facing the robot.
+dt_s: 0.002
+seed: 1
+base:
+  pose: [0, 0, 0.5, 0]
+valves:
+  - {file: ../devices/globe_valve.yaml, hub: [0.85, 0.0, 0.9], axis: [-1, 0, 0], rotation_from_closed_rad: 4.0}
+tags:
+  - {id: 5, size_m: 0.04, position: [0.85, 0.12, 0.9], rpy: [0, -1.5708, 0], attached_to: globe_valve}

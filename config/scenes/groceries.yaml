@@ -1,0 +1,18 @@
+# Four groceries on a table in front of the robot, and the basket beside them.
+dt_s: 0.002
+seed: 1
+base:
+  pose: [0, 0, 0.5, 0]
+arm:
+  q_initial: [0, 1.5, -1.0, -0.54, 0, 0]
+items:
+  - {file: ../devices/plastic_bottle.yaml, position: [0.62, 0.15, 0.62]}
+  - {file: ../devices/juice_box.yaml, position: [0.62, 0.05, 0.62]}
+  - {file: ../devices/orange.yaml, position: [0.62, -0.05, 0.62]}
+  - {file: ../devices/toy_banana.yaml, position: [0.62, -0.15, 0.62]}
+tags:
+  - {id: 10, size_m: 0.03, position: [0.62, 0.15, 0.58], attached_to: plastic_bottle}
+  - {id: 11, size_m: 0.03, position: [0.62, 0.05, 0.58], attached_to: juice_box}
+  - {id: 12, size_m: 0.03, position: [0.62, -0.05, 0.58], attached_to: orange}
+  - {id: 13, size_m: 0.03, position: [0.62, -0.15, 0.58], attached_to: toy_banana}
+basket: {position: [0.45, -0.4, 0.55], size_m: [0.3, 0.2, 0.12]}

@@ -1,0 +1,17 @@
+<launch>
+  <!-- The simulated robot in a nodelet manager: joint states, tf and /clock, and the arm,
+       gripper and base actions, on the simulated time it publishes.
+         roslaunch adaptive_bt sim_hardware.launch scene:=/abs/path/scene.yaml rtf:=1.0 -->
+  <arg name="scene" default="$(find adaptive_bt)/config/scenes/needle_valve.yaml"/>
+  <arg name="rtf" default="1.0"/>
+  <arg name="manager" default="adaptive_bt_manager"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="hardware" output="screen"
+        args="load adaptive_bt/HardwareNodelet $(arg manager) --no-bond">
+    <param name="hardware" value="adaptive_bt/SimHardware"/>
+    <param name="scene" value="$(arg scene)"/>
+    <param name="real_time_factor" value="$(arg rtf)"/>
+    <param name="heartbeat_timeout_s" value="0.5"/>
+  </node>
+</launch>
