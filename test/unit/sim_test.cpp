@@ -111,7 +111,8 @@ TEST(ArmModel, UrdfGeometryAtZeroAndForward)
 {
   const ArmModel arm = ArmModel::z1();
   // link06 origin, SIM_PARAMS §1.2 (checked there with an independent FK).
-  auto link06 = [&](const Eigen::VectorXd& q) { return arm.frames(q)[5].translation(); };
+  // Returns a copy: translation() of the temporary frames would dangle.
+  auto link06 = [&](const Eigen::VectorXd& q) -> Eigen::Vector3d { return arm.frames(q)[5].translation(); };
   EXPECT_LT((link06(Eigen::VectorXd::Zero(6)) - Eigen::Vector3d(-0.0128, 0, 0.1605)).norm(), 1e-4);
   EXPECT_LT((link06(forward()) - Eigen::Vector3d(0.313, 0, 0.403)).norm(), 2e-3);
   EXPECT_NEAR(arm.totalMassKg(), 4.748, 1e-3);  // arm links (without link00) + the gripper
