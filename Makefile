@@ -109,7 +109,7 @@ run: build
 	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml
 
 format:
-	find core plugins tools test bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+	find core plugins conditions strategies sim nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

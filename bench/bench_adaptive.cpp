@@ -31,9 +31,8 @@ std::shared_ptr<Strategy> makeStrategy(const std::string& name, const std::strin
 {
   auto s = std::make_shared<strategies::SubtreeStrategy>();
   s->initialize(name, "adaptive_bt/SubtreeStrategy",
-                ParameterMap(std::map<std::string, std::string>{ { "tree", "T" },
-                                                                 { "joints", "j1;j2;j3;j4;j5;j6" },
-                                                                 { "effort_limits_nm", limits } }),
+                ParameterMap(std::map<std::string, std::string> {
+                    { "tree", "T" }, { "joints", "j1;j2;j3;j4;j5;j6" }, { "effort_limits_nm", limits } }),
                 ResourceRegistry());
   return s;
 }
@@ -47,7 +46,8 @@ struct StoreFixture
 
   explicit StoreFixture(int64_t samples)
   {
-    path = (fs::temp_directory_path() / ("abt_bench_" + std::to_string(::getpid()) + "_" + std::to_string(samples) + ".db"))
+    path = (fs::temp_directory_path() /
+            ("abt_bench_" + std::to_string(::getpid()) + "_" + std::to_string(samples) + ".db"))
                .string();
     fs::remove(path);
     SqliteExperienceStore store(path);
@@ -122,7 +122,8 @@ StoreFixture& fixture(int64_t samples)
 
 selectors::CostMinimizingSelector& selector()
 {
-  static auto s = [] {
+  static auto s = []
+  {
     auto sel = std::make_unique<selectors::CostMinimizingSelector>();
     sel->initialize("cost", "adaptive_bt/CostMinimizingSelector", ParameterMap(), ResourceRegistry());
     return sel;
@@ -161,7 +162,8 @@ BENCHMARK(BM_SelectStrategyAfterOpen)->Arg(1000)->Arg(1000000)->Unit(benchmark::
 
 void BM_RecordAttempt1000Samples(benchmark::State& state)
 {
-  const std::string path = (fs::temp_directory_path() / ("abt_bench_rec_" + std::to_string(::getpid()) + ".db")).string();
+  const std::string path =
+      (fs::temp_directory_path() / ("abt_bench_rec_" + std::to_string(::getpid()) + ".db")).string();
   fs::remove(path);
   {
     SqliteExperienceStore store(path);

@@ -23,7 +23,8 @@ std::string readTree(const std::string& name)
 
 NodeFactory& factory()
 {
-  static NodeFactory* f = [] {
+  static NodeFactory* f = []
+  {
     auto* nf = new NodeFactory;
     registerTestLeaves(*nf, nullptr);
     return nf;

@@ -104,7 +104,7 @@ std::vector<Step> parseSteps(const std::string& text)
   for (StringView piece : splitString(text, ','))
   {
     const std::string p(trim(piece));
-    Step s{};
+    Step s {};
     if (p == "t")
       s.kind = Step::TICK_EXACTLY_ONCE;
     else if (p == "T")
@@ -159,7 +159,8 @@ Options parseArgs(int argc, char** argv)
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    const auto next = [&](const char* what) -> std::string {
+    const auto next = [&](const char* what) -> std::string
+    {
       if (i + 1 >= argc)
         usageError(std::string(a) + " needs " + what);
       return argv[++i];
@@ -285,7 +286,8 @@ int run(const NodeFactory& factory, TestEventRecorder& recorder, const Options& 
 
   long ticks = 0;
   NodeStatus last = NodeStatus::IDLE;
-  const auto tick = [&](bool exactly_once) -> bool {
+  const auto tick = [&](bool exactly_once) -> bool
+  {
     try
     {
       last = exactly_once ? tree.tickExactlyOnce() : tree.tickOnce();

@@ -144,10 +144,11 @@ int exportCsv(SqliteExperienceStore& store, const std::string& dir)
     std::ofstream out(fs::path(dir) / "trials.csv");
     out << "trial_id,run,task,ablation,device_instance,seed,trial_index,started_utc,success,reason,counted_attempts,"
            "duration_s,state_offset\n";
-    Query q(db,
-            "SELECT t.id, t.run, t.task, t.ablation, t.device_instance, t.seed, t.trial_index, t.started_utc, "
-            "r.success, r.reason, r.counted_attempts, r.duration_s, o.offset FROM trials t "
-            "LEFT JOIN trial_results r ON r.trial_id = t.id LEFT JOIN state_offsets o ON o.trial_id = t.id ORDER BY t.id");
+    Query q(
+        db,
+        "SELECT t.id, t.run, t.task, t.ablation, t.device_instance, t.seed, t.trial_index, t.started_utc, "
+        "r.success, r.reason, r.counted_attempts, r.duration_s, o.offset FROM trials t "
+        "LEFT JOIN trial_results r ON r.trial_id = t.id LEFT JOIN state_offsets o ON o.trial_id = t.id ORDER BY t.id");
     while (q.next())
     {
       out << q.i(0) << "," << csv(q.s(1)) << "," << csv(q.s(2)) << "," << csv(q.s(3)) << "," << csv(q.s(4)) << ","
@@ -204,7 +205,8 @@ int exportCsv(SqliteExperienceStore& store, const std::string& dir)
         std::cerr << "experience: exported " << written << " of " << total << " samples\n";
     }
   }
-  std::cerr << "experience: wrote trials.csv, attempts.csv and " << tasks.size() << " samples file(s) to " << dir << "\n";
+  std::cerr << "experience: wrote trials.csv, attempts.csv and " << tasks.size() << " samples file(s) to " << dir
+            << "\n";
   return 0;
 }
 
@@ -223,7 +225,8 @@ int main(int argc, char** argv)
   if (!known || args.size() < 2 || (cmd == "export" && (args.size() != 4 || args[2] != "--csv")) ||
       (cmd != "export" && args.size() != 2))
   {
-    std::cerr << (known ? "experience: wrong arguments for '" + cmd + "'\n" : "experience: unknown command '" + cmd + "'\n")
+    std::cerr << (known ? "experience: wrong arguments for '" + cmd + "'\n"
+                        : "experience: unknown command '" + cmd + "'\n")
               << kUsage;
     return 2;
   }

@@ -1,9 +1,8 @@
 #include "adaptive_bt/core/basic_types.h"
 
-#include <cmath>
-
 #include <cxxabi.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -72,8 +71,7 @@ std::string demangle(const std::type_info& type)
   if (type == typeid(void))
     return "void";
   int status = 0;
-  std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type.name(), nullptr, nullptr, &status),
-                                              std::free);
+  std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
   if (status == 0 && name)
   {
     std::string out = name.get();

@@ -101,8 +101,8 @@ void Blackboard::setAny(StringView key, Any value, const TypeInfo& info_if_new)
     else
     {
       throw LogicError("Blackboard::set(" + std::string(key) +
-                       "): once declared, the type of an entry shall not change. Declared type [" +
-                       info.typeName() + "], type written [" + demangle(value.type()) + "]");
+                       "): once declared, the type of an entry shall not change. Declared type [" + info.typeName() +
+                       "], type written [" + demangle(value.type()) + "]");
     }
   }
   else

@@ -550,7 +550,7 @@ bool switchCaseMatches(const std::string& a, const std::string& b, const Scripti
 }  // namespace
 
 SwitchNodeBase::SwitchNodeBase(const std::string& name, const NodeConfig& config, size_t num_cases)
-  : ControlNode(name, config), num_cases_(num_cases)
+    : ControlNode(name, config), num_cases_(num_cases)
 {
   for (size_t i = 1; i <= num_cases; ++i)
     case_keys_.push_back("case_" + std::to_string(i));
@@ -558,7 +558,7 @@ SwitchNodeBase::SwitchNodeBase(const std::string& name, const NodeConfig& config
 
 PortsList SwitchNodeBase::makePorts(size_t num_cases)
 {
-  PortsList ports{ InputPort<std::string>("variable", "the value compared with each case") };
+  PortsList ports { InputPort<std::string>("variable", "the value compared with each case") };
   for (size_t i = 1; i <= num_cases; ++i)
     ports.push_back(InputPort<std::string>("case_" + std::to_string(i), "a value of `variable`"));
   return ports;
@@ -677,7 +677,8 @@ NodeStatus RetryNode::tick()
         try_count_ = 0;
         resetChild();
         return NodeStatus::SUCCESS;
-      case NodeStatus::FAILURE: {
+      case NodeStatus::FAILURE:
+      {
         try_count_++;
         // The child may have changed num_attempts through the blackboard.
         auto refreshed = getInput<int>("num_attempts");
@@ -835,15 +836,17 @@ NodeStatus TimeoutNode::tick()
     if (msec > 0)
     {
       cancelTimer();
-      timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec), [this]() {
-        timer_id_ = 0;
-        if (child()->status() == NodeStatus::RUNNING)
-        {
-          child_halted_ = true;
-          haltChild();
-          emitWakeUpSignal();
-        }
-      });
+      timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec),
+                                           [this]()
+                                           {
+                                             timer_id_ = 0;
+                                             if (child()->status() == NodeStatus::RUNNING)
+                                             {
+                                               child_halted_ = true;
+                                               haltChild();
+                                               emitWakeUpSignal();
+                                             }
+                                           });
     }
   }
   if (child_halted_)
@@ -894,11 +897,13 @@ NodeStatus DelayNode::tick()
     delay_started_ = true;
     setStatus(NodeStatus::RUNNING);
     cancelTimer();
-    timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec), [this]() {
-      timer_id_ = 0;
-      delay_complete_ = true;
-      emitWakeUpSignal();
-    });
+    timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec),
+                                         [this]()
+                                         {
+                                           timer_id_ = 0;
+                                           delay_complete_ = true;
+                                           emitWakeUpSignal();
+                                         });
   }
   if (delay_complete_)
   {
@@ -995,7 +1000,7 @@ NodeStatus ScriptNode::tick()
 }
 
 ScriptConditionNode::ScriptConditionNode(const std::string& name, const NodeConfig& config)
-  : ConditionNode(name, config)
+    : ConditionNode(name, config)
 {
   loadScript();
 }
@@ -1084,10 +1089,12 @@ NodeStatus SleepNode::onStart()
     return NodeStatus::SUCCESS;
   setStatus(NodeStatus::RUNNING);
   timer_waiting_ = true;
-  timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec), [this]() {
-    timer_waiting_ = false;
-    emitWakeUpSignal();
-  });
+  timer_id_ = requireTimers(*this).add(std::chrono::milliseconds(msec),
+                                       [this]()
+                                       {
+                                         timer_waiting_ = false;
+                                         emitWakeUpSignal();
+                                       });
   return NodeStatus::RUNNING;
 }
 
@@ -1119,18 +1126,18 @@ void registerSwitch(NodeFactory& factory)
 void registerBuiltinNodes(NodeFactory& factory)
 {
   factory.registerNodeType<SequenceNode>("Sequence", "ticks children in order until one fails");
-  factory.registerBuilder(makeManifest<SequenceNode>("AsyncSequence", "Sequence that yields after each synchronous child"),
-                          [](const std::string& name, const NodeConfig& cfg) {
-                            return std::make_unique<SequenceNode>(name, cfg, true);
-                          });
+  factory.registerBuilder(
+      makeManifest<SequenceNode>("AsyncSequence", "Sequence that yields after each synchronous child"),
+      [](const std::string& name, const NodeConfig& cfg) { return std::make_unique<SequenceNode>(name, cfg, true); });
   factory.registerNodeType<SequenceWithMemoryNode>("SequenceWithMemory", "Sequence that resumes at a failed child");
-  factory.registerNodeType<ReactiveSequenceNode>("ReactiveSequence", "Sequence that re-checks every child on every tick");
+  factory.registerNodeType<ReactiveSequenceNode>("ReactiveSequence",
+                                                 "Sequence that re-checks every child on every tick");
   factory.registerNodeType<FallbackNode>("Fallback", "ticks children in order until one succeeds");
-  factory.registerBuilder(makeManifest<FallbackNode>("AsyncFallback", "Fallback that yields after each synchronous child"),
-                          [](const std::string& name, const NodeConfig& cfg) {
-                            return std::make_unique<FallbackNode>(name, cfg, true);
-                          });
-  factory.registerNodeType<ReactiveFallbackNode>("ReactiveFallback", "Fallback that re-checks every child on every tick");
+  factory.registerBuilder(
+      makeManifest<FallbackNode>("AsyncFallback", "Fallback that yields after each synchronous child"),
+      [](const std::string& name, const NodeConfig& cfg) { return std::make_unique<FallbackNode>(name, cfg, true); });
+  factory.registerNodeType<ReactiveFallbackNode>("ReactiveFallback",
+                                                 "Fallback that re-checks every child on every tick");
   factory.registerNodeType<ParallelNode>("Parallel", "ticks all children; success/failure thresholds");
   factory.registerNodeType<ParallelAllNode>("ParallelAll", "runs all children to completion");
   {

@@ -5,7 +5,7 @@ namespace adaptive_bt
 uint64_t TimerQueue::add(Duration delay, Callback cb)
 {
   const uint64_t id = next_id_++;
-  timers_.emplace(clock_->now() + delay, Timer{ id, std::move(cb) });
+  timers_.emplace(clock_->now() + delay, Timer { id, std::move(cb) });
   return id;
 }
 

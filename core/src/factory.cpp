@@ -75,7 +75,7 @@ class SimpleActionNode : public SyncActionNode
 {
 public:
   SimpleActionNode(const std::string& name, const NodeConfig& config, NodeFactory::SimpleTickFunctor f)
-    : SyncActionNode(name, config), tick_(std::move(f))
+      : SyncActionNode(name, config), tick_(std::move(f))
   {
   }
 
@@ -90,7 +90,7 @@ class SimpleConditionNode : public ConditionNode
 {
 public:
   SimpleConditionNode(const std::string& name, const NodeConfig& config, NodeFactory::SimpleTickFunctor f)
-    : ConditionNode(name, config), tick_(std::move(f))
+      : ConditionNode(name, config), tick_(std::move(f))
   {
   }
 
@@ -112,8 +112,8 @@ size_t editDistance(StringView a, StringView b)
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j)
     {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       cur[j] = std::min({ prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1) });
     }
     std::swap(prev, cur);
@@ -132,8 +132,9 @@ std::vector<std::string> closeMatches(StringView word, const std::vector<std::st
     std::string lower_c = c;
     std::transform(lower_c.begin(), lower_c.end(), lower_c.begin(), ::tolower);
     const size_t d = editDistance(word, c);
-    const bool contains = lower_word.size() >= 3 && lower_c.size() >= 3 &&
-                          (lower_c.find(lower_word) != std::string::npos || lower_word.find(lower_c) != std::string::npos);
+    const bool contains =
+        lower_word.size() >= 3 && lower_c.size() >= 3 &&
+        (lower_c.find(lower_word) != std::string::npos || lower_word.find(lower_c) != std::string::npos);
     if (d <= limit || contains)
       scored.emplace_back(contains ? std::min(d, limit) : d, c);
   }
@@ -187,18 +188,16 @@ void NodeFactory::registerSimpleAction(const std::string& id, SimpleTickFunctor 
 {
   NodeManifest m = makeManifest<SimpleActionNode>(id);
   m.ports = std::move(ports);
-  registerBuilder(m, [tick](const std::string& name, const NodeConfig& cfg) {
-    return std::make_unique<SimpleActionNode>(name, cfg, tick);
-  });
+  registerBuilder(m, [tick](const std::string& name, const NodeConfig& cfg)
+                  { return std::make_unique<SimpleActionNode>(name, cfg, tick); });
 }
 
 void NodeFactory::registerSimpleCondition(const std::string& id, SimpleTickFunctor tick, PortsList ports)
 {
   NodeManifest m = makeManifest<SimpleConditionNode>(id);
   m.ports = std::move(ports);
-  registerBuilder(m, [tick](const std::string& name, const NodeConfig& cfg) {
-    return std::make_unique<SimpleConditionNode>(name, cfg, tick);
-  });
+  registerBuilder(m, [tick](const std::string& name, const NodeConfig& cfg)
+                  { return std::make_unique<SimpleConditionNode>(name, cfg, tick); });
 }
 
 bool NodeFactory::isRegistered(StringView id) const
@@ -264,9 +263,9 @@ struct LoadState
 
 const std::set<std::string>& knownSpecialAttributes()
 {
-  static const std::set<std::string> names = { "_skipIf",    "_successIf", "_failureIf", "_while",      "_onSuccess",
-                                               "_onFailure", "_onHalted",  "_post",      "_description", "_uid",
-                                               "_fullpath" };
+  static const std::set<std::string> names = { "_skipIf",      "_successIf", "_failureIf", "_while",
+                                               "_onSuccess",   "_onFailure", "_onHalted",  "_post",
+                                               "_description", "_uid",       "_fullpath" };
   return names;
 }
 }  // namespace
@@ -283,7 +282,8 @@ public:
   {
     XmlElement root = parseXml(xml, file_name);
     if (root.tag != "root")
-      throw LoadError(file_name, root.line, "the document root is <" + root.tag + ">; expected <root BTCPP_format=\"4\">");
+      throw LoadError(file_name, root.line,
+                      "the document root is <" + root.tag + ">; expected <root BTCPP_format=\"4\">");
     for (XmlElement& child : root.children)
     {
       if (child.tag == "TreeNodesModel")
@@ -353,9 +353,9 @@ public:
       if (const std::string* main = root.attribute("main_tree_to_execute"))
       {
         if (!lib_.trees.count(*main))
-          throw LoadError(file_name, root.line,
-                          "main_tree_to_execute=\"" + *main + "\" names no <BehaviorTree>; defined trees: " +
-                              joinNames(treeIDs()));
+          throw LoadError(
+              file_name, root.line,
+              "main_tree_to_execute=\"" + *main + "\" names no <BehaviorTree>; defined trees: " + joinNames(treeIDs()));
         lib_.main_tree = *main;
       }
       else if (doc_trees.size() == 1)
@@ -444,8 +444,8 @@ private:
     if (state.include_stack.size() > 64)
       throw LoadError(file_name, inc.line, "<include> nested more than 64 levels deep");
     if (!fs::exists(target))
-      throw LoadError(file_name, inc.line, "<include path=\"" + *path + "\">: the file " + target.string() +
-                                               " does not exist");
+      throw LoadError(file_name, inc.line,
+                      "<include path=\"" + *path + "\">: the file " + target.string() + " does not exist");
     state.include_stack.push_back(key);
     loadText(readFile(target.string()), target.string(), state, false);
     state.include_stack.pop_back();
@@ -459,8 +459,8 @@ private:
     auto existing = lib_.trees.find(*id);
     if (existing != lib_.trees.end())
       throw LoadError(tree.fileName(), tree.line,
-                      "<BehaviorTree ID=\"" + *id + "\"> is defined twice (first at " +
-                          existing->second->fileName() + ":" + std::to_string(existing->second->line) + ")");
+                      "<BehaviorTree ID=\"" + *id + "\"> is defined twice (first at " + existing->second->fileName() +
+                          ":" + std::to_string(existing->second->line) + ")");
     if (tree.children.size() != 1)
       throw LoadError(tree.fileName(), tree.line,
                       "<BehaviorTree ID=\"" + *id + "\"> must have exactly one child node, found " +
@@ -533,10 +533,7 @@ private:
       expand(c, depth);
   }
 
-  void validateTree(const XmlElement& tree)
-  {
-    validateNode(tree.children.front());
-  }
+  void validateTree(const XmlElement& tree) { validateNode(tree.children.front()); }
 
   void validateNode(const XmlElement& e)
   {
@@ -554,8 +551,9 @@ private:
         throw LoadError(file, e.line, msg);
       }
       if (!e.children.empty())
-        throw LoadError(file, e.line, "<SubTree ID=\"" + *id + "\"> must not have children, found " +
-                                          std::to_string(e.children.size()));
+        throw LoadError(
+            file, e.line,
+            "<SubTree ID=\"" + *id + "\"> must not have children, found " + std::to_string(e.children.size()));
       for (const auto& [name, value] : e.attributes)
       {
         if (name == "ID" || name == "name")
@@ -564,8 +562,9 @@ private:
         {
           // A port remapping: the name must be usable as a blackboard key.
           if (!std::isalpha(static_cast<unsigned char>(name.front())))
-            throw LoadError(file, e.line, "<SubTree ID=\"" + *id + "\">: '" + name +
-                                              "' is not a valid port name (it must start with a letter)");
+            throw LoadError(
+                file, e.line,
+                "<SubTree ID=\"" + *id + "\">: '" + name + "' is not a valid port name (it must start with a letter)");
           continue;
         }
         if (name == "_autoremap")
@@ -737,8 +736,7 @@ private:
     Blackboard::Entry* prev = bb->getEntry(*key);
     if (prev)
     {
-      const bool mismatch =
-          prev->info.isStronglyTyped() && info.isStronglyTyped() && prev->info.type() != info.type();
+      const bool mismatch = prev->info.isStronglyTyped() && info.isStronglyTyped() && prev->info.type() != info.type();
       // An entry declared as string may be read as any type (it is parsed on read).
       if (mismatch && prev->info.type() != typeid(std::string))
         throw LoadError(e.fileName(), e.line,
@@ -825,7 +823,8 @@ private:
     {
       auto* control = dynamic_cast<ControlNode*>(raw);
       if (!control)
-        throw LoadError(e.fileName(), e.line, "'" + id + "' is registered as a Control node but does not derive from ControlNode");
+        throw LoadError(e.fileName(), e.line,
+                        "'" + id + "' is registered as a Control node but does not derive from ControlNode");
       for (const XmlElement& c : e.children)
         control->addChild(build(c, bb, prefix));
     }

@@ -161,7 +161,8 @@ struct Binary : Expr
           return Any(l / r);
         case BIT_AND:
         case BIT_OR:
-        case BIT_XOR: {
+        case BIT_XOR:
+        {
           int64_t li = 0, ri = 0;
           if (!lv.tryCast(li) || !rv.tryCast(ri))
             throw RuntimeError("bitwise operators need integer operands");
@@ -169,7 +170,8 @@ struct Binary : Expr
           return Any(double(res));
         }
         case LOGIC_AND:
-        case LOGIC_OR: {
+        case LOGIC_OR:
+        {
           bool lb = false, rb = false;
           if (!lv.tryCast(lb) || !rv.tryCast(rb))
             throw RuntimeError(std::string("the operator [") + opStr() +
@@ -184,8 +186,8 @@ struct Binary : Expr
       return Any(lv.rawString() + rv.rawString());
     if (op == CONCAT && (lv.isString() || lv.isNumber()) && (rv.isString() || rv.isNumber()))
       return Any(lv.toString() + rv.toString());
-    throw RuntimeError(std::string("the operator [") + opStr() + "] is not permitted between [" +
-                       demangle(lv.type()) + "] and [" + demangle(rv.type()) + "]");
+    throw RuntimeError(std::string("the operator [") + opStr() + "] is not permitted between [" + demangle(lv.type()) +
+                       "] and [" + demangle(rv.type()) + "]");
   }
 };
 
@@ -255,8 +257,8 @@ struct Comparison : Expr
       else if (lv.isNumber() && rv.isString())
         ok = compare(lv.cast<double>(), stringToDouble(rv, env), ops[i]);
       else
-        throw RuntimeError("cannot compare values of different types: left [" + demangle(lv.type()) +
-                           "], right [" + demangle(rv.type()) + "]");
+        throw RuntimeError("cannot compare values of different types: left [" + demangle(lv.type()) + "], right [" +
+                           demangle(rv.type()) + "]");
       if (!ok)
         return Any(0.0);
       lv = std::move(rv);
@@ -269,7 +271,7 @@ struct Conditional : Expr
 {
   ExprPtr condition, then_branch, else_branch;
   Conditional(ExprPtr c, ExprPtr t, ExprPtr e)
-    : condition(std::move(c)), then_branch(std::move(t)), else_branch(std::move(e))
+      : condition(std::move(c)), then_branch(std::move(t)), else_branch(std::move(e))
   {
   }
   Any evaluate(const ScriptEnvironment& env) const override
@@ -317,9 +319,8 @@ struct Assignment : Expr
     if (value.empty())
       throw RuntimeError(notInitialized("right", opStr()));
     Any& dst = entry->value;
-    const auto prefix = [&]() {
-      return "error assigning a value to entry [" + key + "] of type [" + entry->info.typeName() + "]: ";
-    };
+    const auto prefix = [&]()
+    { return "error assigning a value to entry [" + key + "] of type [" + entry->info.typeName() + "]: "; };
 
     if (op == CREATE || op == EXISTING)
     {

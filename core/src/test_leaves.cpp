@@ -52,10 +52,13 @@ class TestActionNode : public ActionNodeBase
 {
 public:
   TestActionNode(const std::string& name, const NodeConfig& config, TestEventRecorder* recorder)
-    : ActionNodeBase(name, config), script_(parseScript(*this, true)), recorder_(recorder)
+      : ActionNodeBase(name, config), script_(parseScript(*this, true)), recorder_(recorder)
   {
   }
-  static PortsList providedPorts() { return { InputPort<std::string>("script", "statuses returned tick by tick: S, F, R") }; }
+  static PortsList providedPorts()
+  {
+    return { InputPort<std::string>("script", "statuses returned tick by tick: S, F, R") };
+  }
 
 protected:
   NodeStatus tick() override
@@ -83,10 +86,13 @@ class TestConditionNode : public ConditionNode
 {
 public:
   TestConditionNode(const std::string& name, const NodeConfig& config, TestEventRecorder* recorder)
-    : ConditionNode(name, config), script_(parseScript(*this, false)), recorder_(recorder)
+      : ConditionNode(name, config), script_(parseScript(*this, false)), recorder_(recorder)
   {
   }
-  static PortsList providedPorts() { return { InputPort<std::string>("script", "statuses returned tick by tick: S, F") }; }
+  static PortsList providedPorts()
+  {
+    return { InputPort<std::string>("script", "statuses returned tick by tick: S, F") };
+  }
 
 protected:
   NodeStatus tick() override
@@ -108,7 +114,7 @@ class TestHasKeyNode : public ConditionNode
 {
 public:
   TestHasKeyNode(const std::string& name, const NodeConfig& config, TestEventRecorder* recorder)
-    : ConditionNode(name, config), recorder_(recorder)
+      : ConditionNode(name, config), recorder_(recorder)
   {
     auto key = getInput<std::string>("key");
     if (!key || key.value().empty())
@@ -135,17 +141,14 @@ private:
 void registerTestLeaves(NodeFactory& factory, TestEventRecorder* recorder)
 {
   factory.registerBuilder(makeManifest<TestActionNode>("TestAction", "scripted action for tests"),
-                          [recorder](const std::string& name, const NodeConfig& cfg) {
-                            return std::make_unique<TestActionNode>(name, cfg, recorder);
-                          });
+                          [recorder](const std::string& name, const NodeConfig& cfg)
+                          { return std::make_unique<TestActionNode>(name, cfg, recorder); });
   factory.registerBuilder(makeManifest<TestConditionNode>("TestCondition", "scripted condition for tests"),
-                          [recorder](const std::string& name, const NodeConfig& cfg) {
-                            return std::make_unique<TestConditionNode>(name, cfg, recorder);
-                          });
+                          [recorder](const std::string& name, const NodeConfig& cfg)
+                          { return std::make_unique<TestConditionNode>(name, cfg, recorder); });
   factory.registerBuilder(makeManifest<TestHasKeyNode>("TestHasKey", "SUCCESS when a blackboard key resolves"),
-                          [recorder](const std::string& name, const NodeConfig& cfg) {
-                            return std::make_unique<TestHasKeyNode>(name, cfg, recorder);
-                          });
+                          [recorder](const std::string& name, const NodeConfig& cfg)
+                          { return std::make_unique<TestHasKeyNode>(name, cfg, recorder); });
 }
 
 }  // namespace adaptive_bt

@@ -191,7 +191,8 @@ bool TreeNode::checkPreConditions(NodeStatus& result)
 void TreeNode::checkPostConditions(NodeStatus status)
 {
   const ScriptEnvironment env = scriptEnvironment();
-  const auto run = [&](PostCond c) {
+  const auto run = [&](PostCond c)
+  {
     if (const auto& script = scripts_->post[size_t(c)])
       script->evaluate(env);
   };

@@ -6,8 +6,7 @@ namespace adaptive_bt
 {
 namespace
 {
-void convert(const tinyxml2::XMLElement* in, XmlElement& out, const std::shared_ptr<const std::string>& file,
-             int depth)
+void convert(const tinyxml2::XMLElement* in, XmlElement& out, const std::shared_ptr<const std::string>& file, int depth)
 {
   // A tree deeper than this is not a behaviour tree anyone wrote by hand; refuse it rather
   // than risk the stack (the fuzzer finds such inputs).

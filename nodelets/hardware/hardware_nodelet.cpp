@@ -16,8 +16,6 @@
 // held, because actionlib may call our callbacks with its own lock held.
 #include <actionlib/server/action_server.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
-#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -30,6 +28,8 @@
 #include <cmath>
 #include <mutex>
 #include <optional>
+#include <pluginlib/class_list_macros.hpp>
+#include <pluginlib/class_loader.hpp>
 #include <thread>
 
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
@@ -402,7 +402,7 @@ private:
   double navigation_duration_s_ = 0.0;
   std::chrono::steady_clock::time_point last_heartbeat_;
 
-  std::atomic<bool> running_{ false };
+  std::atomic<bool> running_ { false };
   std::thread thread_;
 };
 

@@ -81,7 +81,10 @@ std::string SimHardware::startTrajectory(const std::vector<std::string>& names,
   return sim_->startTrajectory(points);
 }
 
-void SimHardware::stopTrajectory() { sim_->executor().cancel(); }
+void SimHardware::stopTrajectory()
+{
+  sim_->executor().cancel();
+}
 
 TrajectoryStatus SimHardware::trajectoryStatus() const
 {
@@ -132,8 +135,8 @@ std::vector<NamedFrame> SimHardware::frames() const
   out.push_back({ "link06", "wrist_camera", Eigen::Isometry3d(Eigen::Translation3d(0.175, 0, 0.05)) });
   for (const auto& v : sim.config().valves)
   {
-    Eigen::Isometry3d handle = Eigen::Translation3d(v.hub_world) *
-                               Eigen::AngleAxisd(sim.valve(v.params.name).angle(), v.axis_world);
+    Eigen::Isometry3d handle =
+        Eigen::Translation3d(v.hub_world) * Eigen::AngleAxisd(sim.valve(v.params.name).angle(), v.axis_world);
     out.push_back({ "world", v.params.name + "_handle", handle });
   }
   for (const auto& e : sim.config().estops)

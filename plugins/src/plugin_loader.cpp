@@ -55,7 +55,8 @@ void PluginLoader::installInto(PluginCatalog& catalog)
 {
   Impl* impl = impl_.get();
   catalog.setFallback(
-      [impl](const std::string& base, const std::string& name) -> std::shared_ptr<void> {
+      [impl](const std::string& base, const std::string& name) -> std::shared_ptr<void>
+      {
         if (base == "adaptive_bt::Strategy")
           return impl->loader(impl->strategies, base).createSharedInstance(name);
         if (base == "adaptive_bt::Condition")
@@ -66,7 +67,8 @@ void PluginLoader::installInto(PluginCatalog& catalog)
           return impl->loader(impl->estimators, base).createSharedInstance(name);
         return nullptr;
       },
-      [impl](const std::string& base) -> std::vector<std::string> {
+      [impl](const std::string& base) -> std::vector<std::string>
+      {
         try
         {
           if (base == "adaptive_bt::Strategy")

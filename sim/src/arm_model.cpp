@@ -36,7 +36,7 @@ ArmModel ArmModel::z1()
 }
 
 ArmModel::ArmModel(std::vector<JointParams> joints, std::vector<LinkInertial> links, Eigen::Vector3d tool_offset_m)
-  : joints_(std::move(joints)), links_(std::move(links)), tool_offset_m_(std::move(tool_offset_m))
+    : joints_(std::move(joints)), links_(std::move(links)), tool_offset_m_(std::move(tool_offset_m))
 {
   if (joints_.empty())
     throw std::invalid_argument("ArmModel: no joints");
@@ -98,7 +98,10 @@ void ArmModel::externalWrenchTorques(const std::vector<Eigen::Isometry3d>& f, co
   }
 }
 
-Eigen::Isometry3d ArmModel::toolPose(const Eigen::VectorXd& q) const { return frames(q).back(); }
+Eigen::Isometry3d ArmModel::toolPose(const Eigen::VectorXd& q) const
+{
+  return frames(q).back();
+}
 
 Jacobian ArmModel::jacobian(const Eigen::VectorXd& q) const
 {
@@ -135,7 +138,8 @@ Eigen::VectorXd ArmModel::gravityTorques(const std::vector<Eigen::Isometry3d>& f
   const size_t n = joints_.size();
   // Generalized gravity force G = Σ_k J_v(c_k)ᵀ m_k g; the motors hold the arm with −G.
   Eigen::VectorXd g_force = Eigen::VectorXd::Zero(Eigen::Index(n));
-  auto add_mass = [&](double mass, const Eigen::Vector3d& com_world, int frame) {
+  auto add_mass = [&](double mass, const Eigen::Vector3d& com_world, int frame)
+  {
     const Eigen::Vector3d weight = mass * gravity;
     for (int i = 0; i <= frame; ++i)
     {

@@ -13,7 +13,10 @@ Eigen::Vector3d planar(const Eigen::Isometry3d& p)
   const Eigen::Matrix3d r = p.linear();
   return { p.translation().x(), p.translation().y(), std::atan2(r(1, 0), r(0, 0)) };
 }
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrapAngle(double a)
+{
+  return std::atan2(std::sin(a), std::cos(a));
+}
 }  // namespace
 
 CompliantBase::CompliantBase(const BaseParams& params, const Eigen::Isometry3d& pose) : p_(params), pose_(pose)
@@ -23,7 +26,10 @@ CompliantBase::CompliantBase(const BaseParams& params, const Eigen::Isometry3d& 
     throw std::invalid_argument("base: compliances must not be negative, walk speed and turn rate must be positive");
 }
 
-Eigen::Isometry3d CompliantBase::nominalMount() const { return pose_ * Eigen::Translation3d(p_.arm_mount_m); }
+Eigen::Isometry3d CompliantBase::nominalMount() const
+{
+  return pose_ * Eigen::Translation3d(p_.arm_mount_m);
+}
 
 Eigen::Isometry3d CompliantBase::deflectedMount(const Eigen::Matrix<double, 6, 1>& wrench) const
 {

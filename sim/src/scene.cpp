@@ -199,7 +199,8 @@ SceneConfig loadScene(const std::string& path)
     const auto pose = b.get<std::vector<double>>("pose", { 0, 0, 0, 0 });
     if (pose.size() != 4)
       throw std::runtime_error(path + ": base: 'pose' must be [x, y, z, yaw]");
-    c.base_pose = Eigen::Translation3d(pose[0], pose[1], pose[2]) * Eigen::AngleAxisd(pose[3], Eigen::Vector3d::UnitZ());
+    c.base_pose =
+        Eigen::Translation3d(pose[0], pose[1], pose[2]) * Eigen::AngleAxisd(pose[3], Eigen::Vector3d::UnitZ());
     c.base.linear_compliance_m_per_n = b.get<double>("linear_compliance_m_per_n", c.base.linear_compliance_m_per_n);
     c.base.angular_compliance_rad_per_nm =
         b.get<double>("angular_compliance_rad_per_nm", c.base.angular_compliance_rad_per_nm);
@@ -226,7 +227,8 @@ SceneConfig loadScene(const std::string& path)
     c.sensors.grasp_offset_m = s.get<double>("grasp_offset_m", c.sensors.grasp_offset_m);
     s.checkAllKnown();
   }
-  auto list = [&](const std::string& key) {
+  auto list = [&](const std::string& key)
+  {
     YAML::Node n = root.child(key);
     if (!n.IsDefined() || n.IsNull())
       return YAML::Node(YAML::NodeType::Sequence);
@@ -269,7 +271,8 @@ SceneConfig loadScene(const std::string& path)
     Reader r(it, path + ": items[" + std::to_string(i++) + "]");
     r.get<std::string>("file", "");
     ItemSpec spec;
-    spec.pose_world = Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) * Eigen::Quaterniond::Identity();
+    spec.pose_world =
+        Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) * Eigen::Quaterniond::Identity();
     spec.params = fromFileWithOverrides(r, dir, readGrocery, GroceryParams());
     r.checkAllKnown();
     c.items.push_back(spec);

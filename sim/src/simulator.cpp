@@ -47,10 +47,7 @@ Fault::Type faultTypeFromString(const std::string& t)
 }
 
 Simulator::Simulator(SceneConfig config)
-  : config_(std::move(config))
-  , base_(config_.base, config_.base_pose)
-  , executor_(config_.arm)
-  , rng_(config_.seed)
+    : config_(std::move(config)), base_(config_.base, config_.base_pose), executor_(config_.arm), rng_(config_.seed)
 {
   if (!(config_.dt_s > 0.0) || config_.dt_s > 0.05)
     throw std::invalid_argument("scene: dt_s must be in (0, 0.05] s");
@@ -62,7 +59,8 @@ Simulator::Simulator(SceneConfig config)
       config_.q_initial << 0, 1.5, -1.0, -0.54, 0, 0;  // the Z1's "forward"
   }
   if (config_.q_initial.size() != n || !config_.arm.withinLimits(config_.q_initial))
-    throw std::invalid_argument("scene: the initial arm configuration is outside the joint limits or has the wrong size");
+    throw std::invalid_argument(
+        "scene: the initial arm configuration is outside the joint limits or has the wrong size");
   q_ = config_.q_initial;
   q_hold_ = q_;
   qd_ = Eigen::VectorXd::Zero(n);
@@ -88,9 +86,18 @@ Simulator::Simulator(SceneConfig config)
   updateReading();
 }
 
-Valve& Simulator::valve(const std::string& name) { return valves_[findByName(valves_, name, "valve")]; }
-EStop& Simulator::estop(const std::string& name) { return estops_[findByName(estops_, name, "e-stop")]; }
-GroceryItem& Simulator::item(const std::string& name) { return items_[findByName(items_, name, "item")]; }
+Valve& Simulator::valve(const std::string& name)
+{
+  return valves_[findByName(valves_, name, "valve")];
+}
+EStop& Simulator::estop(const std::string& name)
+{
+  return estops_[findByName(estops_, name, "e-stop")];
+}
+GroceryItem& Simulator::item(const std::string& name)
+{
+  return items_[findByName(items_, name, "item")];
+}
 const ValveSpec& Simulator::valveSpec(const std::string& name) const
 {
   return config_.valves[findByName(valves_, name, "valve")];
@@ -100,7 +107,10 @@ const EStopSpec& Simulator::estopSpec(const std::string& name) const
   return config_.estops[findByName(estops_, name, "e-stop")];
 }
 
-void Simulator::log(const std::string& type, const std::string& text) { events_.push_back({ time_s_, type, text }); }
+void Simulator::log(const std::string& type, const std::string& text)
+{
+  events_.push_back({ time_s_, type, text });
+}
 
 void Simulator::injectFault(const Fault& f)
 {
@@ -143,9 +153,15 @@ void Simulator::commandGripper(bool close, double max_effort_nm)
   }
 }
 
-double Simulator::gripForceN() const { return gripper_effort_nm_ / config_.jaw_lever_m; }
+double Simulator::gripForceN() const
+{
+  return gripper_effort_nm_ / config_.jaw_lever_m;
+}
 
-Eigen::Isometry3d Simulator::plannedToolPoseWorld() const { return armBaseWorld() * config_.arm.toolPose(q_); }
+Eigen::Isometry3d Simulator::plannedToolPoseWorld() const
+{
+  return armBaseWorld() * config_.arm.toolPose(q_);
+}
 
 Eigen::Isometry3d Simulator::toolPoseWorld() const
 {
@@ -197,7 +213,8 @@ void Simulator::tryGrasp()
     else
       continue;
     grasp_ = g;
-    log("grasp", g.name + (g.kind == GraspKind::VALVE_HEAD_ON ? " head-on" : " side, lever " + std::to_string(g.lever_m) + " m"));
+    log("grasp", g.name + (g.kind == GraspKind::VALVE_HEAD_ON ? " head-on"
+                                                              : " side, lever " + std::to_string(g.lever_m) + " m"));
     return;
   }
   for (size_t i = 0; i < estops_.size(); ++i)
@@ -402,7 +419,8 @@ void Simulator::step()
     contact_rad = -1.5708 * std::clamp(0.0126 / kMaxJawGapM, 0.0, 1.0);
   const double stop = gripper_close_ && grasp_.kind != GraspKind::NONE ? contact_rad : target;
   const double step_rad = kGripperSpeedRadS * dt;
-  gripper_rad_ = gripper_rad_ < stop ? std::min(stop, gripper_rad_ + step_rad) : std::max(stop, gripper_rad_ - step_rad);
+  gripper_rad_ =
+      gripper_rad_ < stop ? std::min(stop, gripper_rad_ + step_rad) : std::max(stop, gripper_rad_ - step_rad);
   const bool squeezing = gripper_close_ && grasp_.kind != GraspKind::NONE && std::fabs(gripper_rad_ - stop) < 1e-9;
   gripper_effort_nm_ = squeezing ? gripper_max_effort_nm_ : 0.2;
   effort_[n] = squeezing ? gripper_effort_nm_ : 0.2 * (gripper_close_ ? 1.0 : -1.0);

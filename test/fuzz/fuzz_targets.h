@@ -18,7 +18,8 @@ namespace abt_fuzz
 /// errors are expected (exceptions); crashes, sanitizer reports and hangs are not.
 inline void xmlLoaderInput(const uint8_t* data, size_t size)
 {
-  static adaptive_bt::NodeFactory* factory = [] {
+  static adaptive_bt::NodeFactory* factory = []
+  {
     auto* f = new adaptive_bt::NodeFactory;
     adaptive_bt::registerTestLeaves(*f, nullptr);
     return f;
@@ -40,7 +41,7 @@ inline void xmlLoaderInput(const uint8_t* data, size_t size)
 /// Parses the input as a script; if it parses, evaluates it on a small blackboard.
 inline void scriptParserInput(const uint8_t* data, size_t size)
 {
-  static const adaptive_bt::ScriptingEnums enums{ { "RED", 1 }, { "GREEN", 2 } };
+  static const adaptive_bt::ScriptingEnums enums { { "RED", 1 }, { "GREEN", 2 } };
   const std::string text(reinterpret_cast<const char*>(data), size);
   try
   {

@@ -26,7 +26,7 @@ std::mutex g_mutex;
 sensor_msgs::JointState g_last;
 int g_joint_states = 0;
 double g_clock_s = -1.0;
-std::atomic<bool> g_heartbeat{ true };
+std::atomic<bool> g_heartbeat { true };
 
 void jointCb(const sensor_msgs::JointState::ConstPtr& m)
 {
@@ -91,7 +91,8 @@ TEST(HardwareNodelet, JointStatesClockAndTf)
   }
   ASSERT_GE(c0, 0.0) << "no /clock";
   EXPECT_TRUE(waitFor(
-      [c0] {
+      [c0]
+      {
         std::lock_guard<std::mutex> l(g_mutex);
         return g_clock_s > c0 + 0.5;
       },
@@ -116,9 +117,9 @@ TEST(HardwareNodelet, TrajectoryRoundTripPreemptionAndBadGoals)
   // Round trip.
   const double j1 = last().position[0];
   int feedback = 0;
-  client.sendGoal(
-      moveJoint1(0.2, 1.0), Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-      [&](const adaptive_bt::ExecuteJointTrajectoryFeedbackConstPtr& f) { feedback += f->progress >= 0.0 ? 1 : 0; });
+  client.sendGoal(moveJoint1(0.2, 1.0), Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const adaptive_bt::ExecuteJointTrajectoryFeedbackConstPtr& f)
+                  { feedback += f->progress >= 0.0 ? 1 : 0; });
   ASSERT_TRUE(client.waitForResult(ros::Duration(10.0)));
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText();
   EXPECT_EQ(client.getResult()->error_code, 0);
@@ -211,15 +212,17 @@ int main(int argc, char** argv)
   ros::Publisher heartbeat = nh.advertise<std_msgs::Empty>("heartbeat", 10);
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  std::atomic<bool> stop{ false };
-  std::thread beat([&] {
-    while (!stop)
-    {
-      if (g_heartbeat)
-        heartbeat.publish(std_msgs::Empty());
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  });
+  std::atomic<bool> stop { false };
+  std::thread beat(
+      [&]
+      {
+        while (!stop)
+        {
+          if (g_heartbeat)
+            heartbeat.publish(std_msgs::Empty());
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+      });
   const int rc = RUN_ALL_TESTS();
   stop = true;
   beat.join();

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include "adaptive_bt/plugin_loader.h"
 #include "../unit/test_plugin_env.h"
+#include "adaptive_bt/plugin_loader.h"
 
 [[maybe_unused]] static const bool kTestPluginEnv = abt_test::setUpTestPluginEnvironment();
 

@@ -16,7 +16,7 @@ class CountingAction : public StatefulActionNode
 {
 public:
   CountingAction(const std::string& name, const NodeConfig& config, Counters* c)
-    : StatefulActionNode(name, config), c_(c)
+      : StatefulActionNode(name, config), c_(c)
   {
   }
   static PortsList providedPorts() { return { InputPort<int>("ticks_to_finish", 2, "") }; }
@@ -49,9 +49,8 @@ protected:
 
 void registerCounting(NodeFactory& f, Counters* c)
 {
-  f.registerBuilder(makeManifest<CountingAction>("Counting"), [c](const std::string& n, const NodeConfig& cfg) {
-    return std::make_unique<CountingAction>(n, cfg, c);
-  });
+  f.registerBuilder(makeManifest<CountingAction>("Counting"), [c](const std::string& n, const NodeConfig& cfg)
+                    { return std::make_unique<CountingAction>(n, cfg, c); });
 }
 }  // namespace
 
@@ -60,7 +59,8 @@ TEST(StatefulActionNode, StartRunningHaltedLifecycle)
   TraceRunner r;
   Counters c;
   registerCounting(r.factory, &c);
-  r.load(wrapMain(R"(<ReactiveSequence><TestCondition name="C" script="S,S,F,S"/><Counting ticks_to_finish="3"/></ReactiveSequence>)"));
+  r.load(wrapMain(
+      R"(<ReactiveSequence><TestCondition name="C" script="S,S,F,S"/><Counting ticks_to_finish="3"/></ReactiveSequence>)"));
   r.run("t,t");
   EXPECT_EQ(c.start, 1);
   EXPECT_EQ(c.running, 1);

@@ -35,7 +35,8 @@ protected:
 class RetractNode : public StatefulActionNode
 {
 public:
-  RetractNode(const std::string& name, const NodeConfig& config, ValveWorld* w) : StatefulActionNode(name, config), w_(w)
+  RetractNode(const std::string& name, const NodeConfig& config, ValveWorld* w)
+      : StatefulActionNode(name, config), w_(w)
   {
   }
   static PortsList providedPorts() { return {}; }
@@ -85,7 +86,7 @@ struct Harness
   std::shared_ptr<ValveOpenedCondition> opened;
 
   explicit Harness(std::shared_ptr<ExperienceStore> s = std::make_shared<SqliteExperienceStore>(":memory:"))
-    : store(std::move(s))
+      : store(std::move(s))
   {
     resources->add<JointStateSource>(world);
     resources->add<DeviceStateSource>(std::make_shared<ValveDevice>(world));
@@ -93,27 +94,32 @@ struct Harness
     auto w = world;
     catalog->addFactory<Strategy>("test/TestTwistStrategy", [w] { return std::make_shared<TestTwistStrategy>(w); });
     catalog->addFactory<Condition>("test/ValveTight", [w] { return std::make_shared<ValveTightCondition>(w); });
-    catalog->addFactory<Condition>("test/ValveOpened", [this, w] {
-      opened = std::make_shared<ValveOpenedCondition>(w);
-      return opened;
-    });
+    catalog->addFactory<Condition>("test/ValveOpened",
+                                   [this, w]
+                                   {
+                                     opened = std::make_shared<ValveOpenedCondition>(w);
+                                     return opened;
+                                   });
     catalog->add<Condition, AlwaysViolatedCondition>("test/AlwaysViolated");
     runtime = std::make_unique<AdaptiveRuntime>(resources, catalog, store);
     runtime->install(*factory);
-    runtime->setEventSink([this](const RuntimeEvent& e) {
-      events.push_back(e);
-      if (getenv("ABT_TEST_VERBOSE"))
-        std::cerr << e.toJson() << "\n";
-    });
+    runtime->setEventSink(
+        [this](const RuntimeEvent& e)
+        {
+          events.push_back(e);
+          if (getenv("ABT_TEST_VERBOSE"))
+            std::cerr << e.toJson() << "\n";
+        });
     factory->setClock(clock);
     ValveWorld* wp = world.get();
-    factory->registerSimpleAction("ViewDevice", [wp](TreeNode&) {
-      wp->log.push_back("setup@" + std::to_string(wp->tick));
-      return NodeStatus::SUCCESS;
-    });
-    factory->registerBuilder(makeManifest<RetractNode>("Retract"), [wp](const std::string& n, const NodeConfig& c) {
-      return std::make_unique<RetractNode>(n, c, wp);
-    });
+    factory->registerSimpleAction("ViewDevice",
+                                  [wp](TreeNode&)
+                                  {
+                                    wp->log.push_back("setup@" + std::to_string(wp->tick));
+                                    return NodeStatus::SUCCESS;
+                                  });
+    factory->registerBuilder(makeManifest<RetractNode>("Retract"), [wp](const std::string& n, const NodeConfig& c)
+                             { return std::make_unique<RetractNode>(n, c, wp); });
   }
 
   /// Steps the world and ticks the tree (one root tick per 0.1 s control step) until done.
@@ -264,7 +270,8 @@ TEST(AdaptiveTask, KnownRotationChoosesTheStartStrategyFromPastData)
     Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
     ASSERT_EQ(h.run(tree), NodeStatus::SUCCESS);
   }
-  auto first_strategy = [&](double known_rotation_rad, int trial) {
+  auto first_strategy = [&](double known_rotation_rad, int trial)
+  {
     Harness h(store);
     h.world->theta_rad = h.world->theta_tight_rad - known_rotation_rad;
     h.runtime->setOptions({ "run", "C", "needle", 1, trial, true });
@@ -329,7 +336,8 @@ TEST(AdaptiveTask, AStrategysOwnPoseLimitAsksForARegraspThatDoesNotCount)
   // motion: every low-torque attempt ends in a regrasp, none counts.
   Harness h;
   std::string low = replaceAll(kLowTorque, "load_joint=\"wrist\"", "load_joint=\"wrist\" pose_limit_rad=\"1.0\"");
-  Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1));
+  Tree tree = h.factory->createTreeFromText(
+      valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1));
   ASSERT_EQ(h.run(tree), NodeStatus::SUCCESS);
   const TaskReport& r = *h.runtime->report("tighten");
   int regrasps = 0;
@@ -344,9 +352,10 @@ TEST(AdaptiveTask, AStrategysOwnPoseLimitAsksForARegraspThatDoesNotCount)
   EXPECT_EQ(r.counted_attempts, 1);  // max_attempts = 1 was enough
   EXPECT_EQ(r.attempts.back().record.strategy, "high_torque");
   // The pose limit is checked only while low torque runs: high torque turned further per grasp.
-  EXPECT_THAT(h.factory->expandToXml(
-                  valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1)),
-              HasSubstr("<ReactiveSequence name=\"low_torque.Conditions\" _successIf=\"tighten_strategy != 'low_torque'\">"));
+  EXPECT_THAT(
+      h.factory->expandToXml(
+          valveTask("tighten", "tighten", low + kHighTorque, "adaptive_bt/CostMinimizingSelector", 1)),
+      HasSubstr("<ReactiveSequence name=\"low_torque.Conditions\" _successIf=\"tighten_strategy != 'low_torque'\">"));
 }
 
 TEST(AdaptiveTask, StrategySwitchToTheSameStrategyCounts)
@@ -355,7 +364,8 @@ TEST(AdaptiveTask, StrategySwitchToTheSameStrategyCounts)
   // pick low torque again if it were not ruled out; ruled out -> nothing feasible.
   Harness h;
   h.world->theta_rad = 3.5;
-  Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", kLowTorque, "adaptive_bt/FixedOrderSelector"));
+  Tree tree =
+      h.factory->createTreeFromText(valveTask("tighten", "tighten", kLowTorque, "adaptive_bt/FixedOrderSelector"));
   ASSERT_EQ(h.run(tree), NodeStatus::FAILURE);
   EXPECT_EQ(h.runtime->report("tighten")->counted_attempts, 1);
   EXPECT_THAT(h.runtime->report("tighten")->exit_reason, HasSubstr("ruled out"));
@@ -382,7 +392,8 @@ TEST(AdaptiveTask, StrategyConditionHaltsTheStrategyInTheSameTickAndRecoveryRuns
   // Find the tick at which the wrist effort first exceeded low torque's 10 Nm: the step
   // before that tick produced the reading; the halt must be logged in that same tick.
   const auto& log = h.world->log;
-  auto halt = std::find_if(log.begin(), log.end(), [](const std::string& s) { return s.rfind("halt(low_torque)@", 0) == 0; });
+  auto halt =
+      std::find_if(log.begin(), log.end(), [](const std::string& s) { return s.rfind("halt(low_torque)@", 0) == 0; });
   ASSERT_NE(halt, log.end());
   const int halt_tick = std::stoi(halt->substr(halt->find('@') + 1));
   // No tick of the low-torque strategy at or after the halt tick.
@@ -411,7 +422,8 @@ TEST(AdaptiveTask, StrategyConditionHaltsTheStrategyInTheSameTickAndRecoveryRuns
 TEST(AdaptiveTask, ExpandsToTheArchitectureShape)
 {
   Harness h;
-  const std::string xml = h.factory->expandToXml(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
+  const std::string xml =
+      h.factory->expandToXml(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
   EXPECT_THAT(xml, HasSubstr("<AttemptLoop task=\"tighten\" max_attempts=\"5\" name=\"tighten\">"));
   EXPECT_THAT(xml, HasSubstr("<SelectStrategy task=\"tighten\" strategy=\"{tighten_strategy}\""));
   EXPECT_THAT(xml, HasSubstr("<ReactiveFallback name=\"tighten.ConditionMonitor\">"));
@@ -452,7 +464,8 @@ TEST(AdaptiveTask, HaltingTheTreeRecordsTheAttemptInFlight)
 
 TEST(AdaptiveTask, LoadErrorsNameTheProblem)
 {
-  auto load = [](const std::string& xml) -> std::string {
+  auto load = [](const std::string& xml) -> std::string
+  {
     Harness h;
     try
     {
@@ -465,8 +478,7 @@ TEST(AdaptiveTask, LoadErrorsNameTheProblem)
     return "loaded";
   };
   const std::string good = valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque);
-  EXPECT_THAT(load(replaceAll(good, "lever=\"1\"", "lever=\"1\" levr=\"2\"")),
-              HasSubstr("unknown parameter 'levr'"));
+  EXPECT_THAT(load(replaceAll(good, "lever=\"1\"", "lever=\"1\" levr=\"2\"")), HasSubstr("unknown parameter 'levr'"));
   EXPECT_THAT(load(replaceAll(good, "type=\"test/TestTwistStrategy\" rate_rad_s=\"1.0\"", "rate_rad_s=\"1.0\"")),
               HasSubstr("has no type attribute"));
   EXPECT_THAT(load(replaceAll(good, "adaptive_bt/CostMinimizingSelector", "adaptive_bt/CostMinimising")),

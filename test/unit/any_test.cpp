@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "adaptive_bt/core/any.h"
+
+#include <gtest/gtest.h>
 
 using namespace adaptive_bt;
 

@@ -43,9 +43,9 @@ TEST(BlackboardScopes, RemapAutoremapRootKeysAndLiterals)
   EXPECT_EQ(r.run("t"), lines({ "tick 1 -> SUCCESS | outer_hidden:F global_via_at:S inner_remapped:S literal_set:S "
                                 "outer_auto:S private_not_auto:F" }));
   const auto& root = *r.tree.rootBlackboard();
-  EXPECT_EQ(root.get<int>("mapped"), 30);  // written through the remapping
+  EXPECT_EQ(root.get<int>("mapped"), 30);      // written through the remapping
   EXPECT_EQ(root.getEntry("local"), nullptr);  // a subtree's own key stays in its scope
-  EXPECT_EQ(root.get<int>("fresh"), 7);  // autoremap creates in the parent
+  EXPECT_EQ(root.get<int>("fresh"), 7);        // autoremap creates in the parent
 }
 
 TEST(Blackboard, TypedEntriesConvertTextAndRejectOtherTypes)
@@ -61,7 +61,7 @@ TEST(Blackboard, TypedEntriesConvertTextAndRejectOtherTypes)
   {
     double x;
   };
-  EXPECT_THROW(bb->set("n", Pose{ 1.0 }), LogicError);
+  EXPECT_THROW(bb->set("n", Pose { 1.0 }), LogicError);
   EXPECT_THROW(bb->createEntry("n", TypeInfo::create<double>()), LogicError);
 }
 
@@ -72,7 +72,7 @@ TEST(Blackboard, CustomTypesAreStoredByValue)
     double x, y;
   };
   auto bb = Blackboard::create();
-  bb->set("p", Pose{ 1.5, 2.5 });
+  bb->set("p", Pose { 1.5, 2.5 });
   const Pose p = bb->get<Pose>("p");
   EXPECT_DOUBLE_EQ(p.y, 2.5);
   EXPECT_THROW(bb->get<int>("p"), RuntimeError);

@@ -25,15 +25,16 @@ TEST(Sequence, ResumesRunningChildWithoutRetickingEarlierOnes)
 
 TEST(Sequence, FailureRestartsFromFirstChild)
 {
-  EXPECT_EQ(trace(R"(<Sequence><TestAction name="A" script="S"/><TestAction name="B" script="F,S"/></Sequence>)", "t,t"),
-            lines({ "tick 1 -> FAILURE | A:S B:F", "tick 2 -> SUCCESS | A:S B:S" }));
+  EXPECT_EQ(
+      trace(R"(<Sequence><TestAction name="A" script="S"/><TestAction name="B" script="F,S"/></Sequence>)", "t,t"),
+      lines({ "tick 1 -> FAILURE | A:S B:F", "tick 2 -> SUCCESS | A:S B:S" }));
 }
 
 TEST(Sequence, HaltTreeHaltsRunningChildAndRestarts)
 {
-  EXPECT_EQ(trace(R"(<Sequence><TestAction name="A" script="S"/><TestAction name="B" script="R"/></Sequence>)",
-                  "t,halt,t"),
-            lines({ "tick 1 -> RUNNING | A:S B:R", "haltTree() | halt(B)", "tick 2 -> RUNNING | A:S B:R" }));
+  EXPECT_EQ(
+      trace(R"(<Sequence><TestAction name="A" script="S"/><TestAction name="B" script="R"/></Sequence>)", "t,halt,t"),
+      lines({ "tick 1 -> RUNNING | A:S B:R", "haltTree() | halt(B)", "tick 2 -> RUNNING | A:S B:R" }));
 }
 
 TEST(Sequence, DoesNotYieldAfterSynchronousChildInEitherMode)
@@ -47,9 +48,10 @@ TEST(Sequence, AllChildrenSkippedIsSkipped)
 {
   EXPECT_EQ(trace(R"(<Sequence><TestAction name="A" script="S" _skipIf="true"/></Sequence>)", "t"),
             lines({ "tick 1 -> SKIPPED | -" }));
-  EXPECT_EQ(trace(R"(<Sequence><TestAction name="A" script="S" _skipIf="true"/><TestAction name="B" script="S"/></Sequence>)",
-                  "t"),
-            lines({ "tick 1 -> SUCCESS | B:S" }));
+  EXPECT_EQ(
+      trace(R"(<Sequence><TestAction name="A" script="S" _skipIf="true"/><TestAction name="B" script="S"/></Sequence>)",
+            "t"),
+      lines({ "tick 1 -> SUCCESS | B:S" }));
 }
 
 TEST(AsyncSequence, YieldsAfterSynchronousChild)
@@ -71,23 +73,27 @@ TEST(SequenceWithMemory, FailureResumesAtTheFailedChild)
 
 TEST(ReactiveSequence, RunningChildHaltsTheOthers)
 {
-  EXPECT_EQ(trace(R"(<ReactiveSequence><TestCondition name="C" script="S"/><TestAction name="A" script="R,S"/>
+  EXPECT_EQ(
+      trace(R"(<ReactiveSequence><TestCondition name="C" script="S"/><TestAction name="A" script="R,S"/>
                      <TestAction name="B" script="R"/></ReactiveSequence>)",
-                  "t,t,t"),
-            lines({ "tick 1 -> RUNNING | C:S A:R", "tick 2 -> RUNNING | C:S A:S B:R", "tick 3 -> RUNNING | C:S A:S B:R" }));
+            "t,t,t"),
+      lines({ "tick 1 -> RUNNING | C:S A:R", "tick 2 -> RUNNING | C:S A:S B:R", "tick 3 -> RUNNING | C:S A:S B:R" }));
 }
 
 TEST(ReactiveSequence, EarlierChildRunningAgainHaltsLaterRunningChild)
 {
-  EXPECT_EQ(trace(R"(<ReactiveSequence><TestAction name="A" script="S,R"/><TestAction name="B" script="R"/></ReactiveSequence>)",
-                  "t,t"),
-            lines({ "tick 1 -> RUNNING | A:S B:R", "tick 2 -> RUNNING | A:R halt(B)" }));
+  EXPECT_EQ(
+      trace(
+          R"(<ReactiveSequence><TestAction name="A" script="S,R"/><TestAction name="B" script="R"/></ReactiveSequence>)",
+          "t,t"),
+      lines({ "tick 1 -> RUNNING | A:S B:R", "tick 2 -> RUNNING | A:R halt(B)" }));
 }
 
 TEST(Fallback, TicksUntilASuccess)
 {
-  EXPECT_EQ(trace(R"(<Fallback><TestAction name="A" script="F"/><TestAction name="B" script="R,S"/></Fallback>)", "t,t"),
-            lines({ "tick 1 -> RUNNING | A:F B:R", "tick 2 -> SUCCESS | B:S" }));
+  EXPECT_EQ(
+      trace(R"(<Fallback><TestAction name="A" script="F"/><TestAction name="B" script="R,S"/></Fallback>)", "t,t"),
+      lines({ "tick 1 -> RUNNING | A:F B:R", "tick 2 -> SUCCESS | B:S" }));
   EXPECT_EQ(trace(R"(<Fallback><TestAction name="A" script="F"/><TestAction name="B" script="F"/></Fallback>)", "t"),
             lines({ "tick 1 -> FAILURE | A:F B:F" }));
 }
@@ -102,15 +108,18 @@ TEST(AsyncFallback, YieldsAfterSynchronousFailure)
 
 TEST(ReactiveFallback, ConditionSuccessPreemptsRunningAction)
 {
-  EXPECT_EQ(trace(R"(<ReactiveFallback><TestCondition name="C" script="F,F,S"/><TestAction name="A" script="R"/></ReactiveFallback>)",
-                  "t,t,t"),
-            lines({ "tick 1 -> RUNNING | C:F A:R", "tick 2 -> RUNNING | C:F A:R", "tick 3 -> SUCCESS | C:S halt(A)" }));
+  EXPECT_EQ(
+      trace(
+          R"(<ReactiveFallback><TestCondition name="C" script="F,F,S"/><TestAction name="A" script="R"/></ReactiveFallback>)",
+          "t,t,t"),
+      lines({ "tick 1 -> RUNNING | C:F A:R", "tick 2 -> RUNNING | C:F A:R", "tick 3 -> SUCCESS | C:S halt(A)" }));
 }
 
 TEST(Parallel, DefaultNeedsAllSuccessesAndDoesNotRetickCompletedChildren)
 {
-  EXPECT_EQ(trace(R"(<Parallel><TestAction name="A" script="R,S"/><TestAction name="B" script="S"/></Parallel>)", "t,t"),
-            lines({ "tick 1 -> RUNNING | A:R B:S", "tick 2 -> SUCCESS | A:S" }));
+  EXPECT_EQ(
+      trace(R"(<Parallel><TestAction name="A" script="R,S"/><TestAction name="B" script="S"/></Parallel>)", "t,t"),
+      lines({ "tick 1 -> RUNNING | A:R B:S", "tick 2 -> SUCCESS | A:S" }));
 }
 
 TEST(Parallel, FailureThresholdHaltsRunningChildren)
@@ -131,7 +140,8 @@ TEST(ParallelAll, RunsEveryChildToCompletion)
 {
   const std::string body =
       R"(<ParallelAll max_failures="MF"><TestAction name="A" script="R,S"/><TestAction name="B" script="F"/></ParallelAll>)";
-  auto with = [&](const char* mf) {
+  auto with = [&](const char* mf)
+  {
     std::string b = body;
     b.replace(b.find("MF"), 2, mf);
     return trace(b, "t,t");
@@ -146,16 +156,18 @@ TEST(IfThenElse, ConditionEvaluatedOnceThenBranchRunsToCompletion)
                      <TestAction name="B" script="S"/></IfThenElse>)",
                   "t,t,t"),
             lines({ "tick 1 -> RUNNING | C:S A:R", "tick 2 -> SUCCESS | A:S", "tick 3 -> SUCCESS | C:F B:S" }));
-  EXPECT_EQ(trace(R"(<IfThenElse><TestCondition name="C" script="F"/><TestAction name="A" script="S"/></IfThenElse>)", "t"),
-            lines({ "tick 1 -> FAILURE | C:F" }));
+  EXPECT_EQ(
+      trace(R"(<IfThenElse><TestCondition name="C" script="F"/><TestAction name="A" script="S"/></IfThenElse>)", "t"),
+      lines({ "tick 1 -> FAILURE | C:F" }));
 }
 
 TEST(WhileDoElse, ConditionChangeHaltsTheRunningBranch)
 {
-  EXPECT_EQ(trace(R"(<WhileDoElse><TestCondition name="C" script="S,S,F"/><TestAction name="A" script="R"/>
+  EXPECT_EQ(
+      trace(R"(<WhileDoElse><TestCondition name="C" script="S,S,F"/><TestAction name="A" script="R"/>
                      <TestAction name="B" script="R"/></WhileDoElse>)",
-                  "t,t,t"),
-            lines({ "tick 1 -> RUNNING | C:S A:R", "tick 2 -> RUNNING | C:S A:R", "tick 3 -> RUNNING | C:F halt(A) B:R" }));
+            "t,t,t"),
+      lines({ "tick 1 -> RUNNING | C:S A:R", "tick 2 -> RUNNING | C:S A:R", "tick 3 -> RUNNING | C:F halt(A) B:R" }));
 }
 
 TEST(Switch, SelectsMatchingCaseAndHaltsThePreviousOne)

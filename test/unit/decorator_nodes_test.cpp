@@ -37,23 +37,27 @@ TEST(ForceSuccessFailure, OverrideCompletedChildOnly)
 
 TEST(RetryUntilSuccessful, YieldsAfterSynchronousFailureWithTickExactlyOnce)
 {
-  const std::string body = R"(<RetryUntilSuccessful num_attempts="3"><TestAction name="A" script="F,F,S"/></RetryUntilSuccessful>)";
-  EXPECT_EQ(trace(body, "t,t,t"), lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:F", "tick 3 -> SUCCESS | A:S" }));
+  const std::string body =
+      R"(<RetryUntilSuccessful num_attempts="3"><TestAction name="A" script="F,F,S"/></RetryUntilSuccessful>)";
+  EXPECT_EQ(trace(body, "t,t,t"),
+            lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:F", "tick 3 -> SUCCESS | A:S" }));
   EXPECT_EQ(trace(body, "T"), lines({ "tick 1 -> SUCCESS | A:F A:F A:S" }));
 }
 
 TEST(RetryUntilSuccessful, ExhaustedAttemptsFail)
 {
-  EXPECT_EQ(trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F"/></RetryUntilSuccessful>)", "T,T"),
+  EXPECT_EQ(trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F"/></RetryUntilSuccessful>)",
+                  "T,T"),
             lines({ "tick 1 -> FAILURE | A:F A:F", "tick 2 -> FAILURE | A:F A:F" }));
 }
 
 TEST(RetryUntilSuccessful, HaltResetsTheAttemptCounter)
 {
-  EXPECT_EQ(trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F,R,F,F"/></RetryUntilSuccessful>)",
-                  "t,t,halt,T"),
-            lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:R", "haltTree() | halt(A)",
-                    "tick 3 -> FAILURE | A:F A:F" }));
+  EXPECT_EQ(
+      trace(R"(<RetryUntilSuccessful num_attempts="2"><TestAction name="A" script="F,R,F,F"/></RetryUntilSuccessful>)",
+            "t,t,halt,T"),
+      lines({ "tick 1 -> RUNNING | A:F", "tick 2 -> RUNNING | A:R", "haltTree() | halt(A)",
+              "tick 3 -> FAILURE | A:F A:F" }));
 }
 
 TEST(Repeat, FailureStopsAndResets)
@@ -71,31 +75,36 @@ TEST(Repeat, AsyncChildIsNotRepeatedWithinTheTick)
 
 TEST(KeepRunningUntilFailure, RunningUntilChildFails)
 {
-  EXPECT_EQ(trace(R"(<KeepRunningUntilFailure><TestAction name="A" script="S,S,F"/></KeepRunningUntilFailure>)", "t,t,t"),
-            lines({ "tick 1 -> RUNNING | A:S", "tick 2 -> RUNNING | A:S", "tick 3 -> FAILURE | A:F" }));
+  EXPECT_EQ(
+      trace(R"(<KeepRunningUntilFailure><TestAction name="A" script="S,S,F"/></KeepRunningUntilFailure>)", "t,t,t"),
+      lines({ "tick 1 -> RUNNING | A:S", "tick 2 -> RUNNING | A:S", "tick 3 -> FAILURE | A:F" }));
 }
 
 TEST(RunOnce, SkipsAfterFirstCompletion)
 {
-  EXPECT_EQ(trace(R"(<Sequence><RunOnce><TestAction name="A" script="R,S"/></RunOnce><TestAction name="B" script="S"/></Sequence>)",
-                  "t,t,t"),
-            lines({ "tick 1 -> RUNNING | A:R", "tick 2 -> SUCCESS | A:S B:S", "tick 3 -> SUCCESS | B:S" }));
+  EXPECT_EQ(
+      trace(
+          R"(<Sequence><RunOnce><TestAction name="A" script="R,S"/></RunOnce><TestAction name="B" script="S"/></Sequence>)",
+          "t,t,t"),
+      lines({ "tick 1 -> RUNNING | A:R", "tick 2 -> SUCCESS | A:S B:S", "tick 3 -> SUCCESS | B:S" }));
   EXPECT_EQ(trace(R"(<RunOnce then_skip="false"><TestAction name="A" script="F,S"/></RunOnce>)", "t,t"),
             lines({ "tick 1 -> FAILURE | A:F", "tick 2 -> FAILURE | -" }));
 }
 
 TEST(Timeout, HaltsChildAtTheDeadlineThenFails)
 {
-  EXPECT_EQ(timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R"/></Timeout>)", "t,sleep:50,t,sleep:60,t,t"),
-            lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | A:R",
-                    "sleep 60 ms | events during sleep: halt(A)", "tick 3 -> FAILURE | -", "tick 4 -> RUNNING | A:R" }));
+  EXPECT_EQ(
+      timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R"/></Timeout>)", "t,sleep:50,t,sleep:60,t,t"),
+      lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | A:R",
+              "sleep 60 ms | events during sleep: halt(A)", "tick 3 -> FAILURE | -", "tick 4 -> RUNNING | A:R" }));
 }
 
 TEST(Timeout, ChildCompletingInTimeCancelsTheTimer)
 {
-  EXPECT_EQ(timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R,S,S"/></Timeout>)", "t,sleep:50,t,sleep:100,t"),
-            lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> SUCCESS | A:S",
-                    "sleep 100 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
+  EXPECT_EQ(
+      timedTrace(R"(<Timeout msec="100"><TestAction name="A" script="R,S,S"/></Timeout>)", "t,sleep:50,t,sleep:100,t"),
+      lines({ "tick 1 -> RUNNING | A:R", "sleep 50 ms | events during sleep: -", "tick 2 -> SUCCESS | A:S",
+              "sleep 100 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
 }
 
 TEST(Timeout, FiresBeforeTheTickWhenTheDeadlinePassedBetweenTicks)
@@ -109,9 +118,10 @@ TEST(Timeout, FiresBeforeTheTickWhenTheDeadlinePassedBetweenTicks)
 
 TEST(Delay, TicksChildAfterTheDelay)
 {
-  EXPECT_EQ(timedTrace(R"(<Delay delay_msec="100"><TestAction name="A" script="S"/></Delay>)", "t,sleep:50,t,sleep:60,t"),
-            lines({ "tick 1 -> RUNNING | -", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | -",
-                    "sleep 60 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
+  EXPECT_EQ(
+      timedTrace(R"(<Delay delay_msec="100"><TestAction name="A" script="S"/></Delay>)", "t,sleep:50,t,sleep:60,t"),
+      lines({ "tick 1 -> RUNNING | -", "sleep 50 ms | events during sleep: -", "tick 2 -> RUNNING | -",
+              "sleep 60 ms | events during sleep: -", "tick 3 -> SUCCESS | A:S" }));
 }
 
 TEST(Delay, HaltCancelsTheDelay)
@@ -141,6 +151,6 @@ TEST(SubTreeNode, PassesChildStatusAndPropagatesHalt)
   r.load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
       <BehaviorTree ID="Main"><Sequence><SubTree ID="Sub"/><TestAction name="B" script="S"/></Sequence></BehaviorTree>
       <BehaviorTree ID="Sub"><TestAction name="A" script="R,S"/></BehaviorTree></root>)");
-  EXPECT_EQ(r.run("t,halt,t,t"), lines({ "tick 1 -> RUNNING | A:R", "haltTree() | halt(A)", "tick 2 -> SUCCESS | A:S B:S",
-                                         "tick 3 -> SUCCESS | A:S B:S" }));
+  EXPECT_EQ(r.run("t,halt,t,t"), lines({ "tick 1 -> RUNNING | A:R", "haltTree() | halt(A)",
+                                         "tick 2 -> SUCCESS | A:S B:S", "tick 3 -> SUCCESS | A:S B:S" }));
 }

@@ -103,7 +103,7 @@ TEST(ExperienceStore, RecordsAttemptsAndAnswersEffortQueries)
   EXPECT_EQ(c.attempts, 1u);
   EXPECT_EQ(c.samples, 101u);
 
-  const ExperienceView view{ trial, false };
+  const ExperienceView view { trial, false };
   // The spike sits at the end of the attempt, near s = 1.0.
   EXPECT_NEAR(maxWrist(store.effortProfile(view, "tighten", "low_torque", 0.9, 1.1)), 13.0, 1e-9);
   EXPECT_LT(maxWrist(store.effortProfile(view, "tighten", "low_torque", 1.8, 2.0)), 2.0);

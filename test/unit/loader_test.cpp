@@ -45,14 +45,16 @@ void writeFile(const std::string& path, const std::string& text)
 
 TEST(LoaderErrors, MalformedXmlGivesFileAndLine)
 {
-  const std::string msg = loadError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n</BehaviorTree></root>");
+  const std::string msg =
+      loadError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n</BehaviorTree></root>");
   EXPECT_THAT(msg, HasSubstr("tree.xml:"));
   EXPECT_THAT(msg, HasSubstr("malformed XML"));
 }
 
 TEST(LoaderErrors, WrongRootAndFormat)
 {
-  EXPECT_THAT(loadError("<tree/>"), HasSubstr("tree.xml:1: the document root is <tree>; expected <root BTCPP_format=\"4\">"));
+  EXPECT_THAT(loadError("<tree/>"),
+              HasSubstr("tree.xml:1: the document root is <tree>; expected <root BTCPP_format=\"4\">"));
   EXPECT_THAT(loadError(R"(<root BTCPP_format="3"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>)"),
               HasSubstr("BTCPP_format=\"3\" is not supported"));
   EXPECT_THAT(loadError(R"(<root><Foo/></root>)"), HasSubstr("unexpected element <Foo> under <root>"));
@@ -78,7 +80,8 @@ TEST(LoaderErrors, WrongChildCounts)
 {
   EXPECT_THAT(loadError(wrapMain("<Inverter><AlwaysSuccess/><AlwaysSuccess/></Inverter>")),
               HasSubstr("Decorator node 'Inverter' must have exactly 1 child, found 2"));
-  EXPECT_THAT(loadError(wrapMain("<Sequence/>")), HasSubstr("Control node 'Sequence' must have at least 1 children, found 0"));
+  EXPECT_THAT(loadError(wrapMain("<Sequence/>")),
+              HasSubstr("Control node 'Sequence' must have at least 1 children, found 0"));
   EXPECT_THAT(loadError(wrapMain("<AlwaysSuccess><AlwaysSuccess/></AlwaysSuccess>")),
               HasSubstr("Action node 'AlwaysSuccess' must have exactly 0 children, found 1"));
   EXPECT_THAT(loadError(wrapMain("<IfThenElse><AlwaysSuccess/></IfThenElse>")),
@@ -106,8 +109,9 @@ TEST(LoaderErrors, RecursiveAndUnknownSubtrees)
 
 TEST(LoaderErrors, MainTreeMustBeKnownOrUnique)
 {
-  EXPECT_THAT(loadError(R"(<root main_tree_to_execute="X"><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)"),
-              HasSubstr("main_tree_to_execute=\"X\" names no <BehaviorTree>"));
+  EXPECT_THAT(
+      loadError(R"(<root main_tree_to_execute="X"><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)"),
+      HasSubstr("main_tree_to_execute=\"X\" names no <BehaviorTree>"));
   EXPECT_THAT(loadError(R"(<root><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree>
       <BehaviorTree ID="B"><AlwaysSuccess/></BehaviorTree></root>)"),
               HasSubstr("several trees (A, B) and no main_tree_to_execute"));
@@ -115,8 +119,10 @@ TEST(LoaderErrors, MainTreeMustBeKnownOrUnique)
 
 TEST(LoaderErrors, ScriptsAreCheckedAtLoad)
 {
-  EXPECT_THAT(loadError(wrapMain(R"(<AlwaysSuccess _skipIf="a =="/>)")), HasSubstr("attribute _skipIf=\"a ==\": script error"));
-  EXPECT_THAT(loadError(wrapMain(R"(<Script code="x := (1 + 2"/>)")), HasSubstr("cannot create node 'Script' (Script)"));
+  EXPECT_THAT(loadError(wrapMain(R"(<AlwaysSuccess _skipIf="a =="/>)")),
+              HasSubstr("attribute _skipIf=\"a ==\": script error"));
+  EXPECT_THAT(loadError(wrapMain(R"(<Script code="x := (1 + 2"/>)")),
+              HasSubstr("cannot create node 'Script' (Script)"));
   EXPECT_THAT(loadError(wrapMain(R"(<AlwaysSuccess _onsucces="x:=1"/>)")), HasSubstr("unknown attribute '_onsucces'"));
 }
 
@@ -130,9 +136,10 @@ TEST(LoaderErrors, LiteralsMustConvertToThePortType)
 
 TEST(LoaderErrors, BlackboardEntryUsedWithTwoTypes)
 {
-  EXPECT_THAT(loadError(wrapMain(R"(<Sequence><Repeat num_cycles="{x}"><AlwaysSuccess/></Repeat>
+  EXPECT_THAT(
+      loadError(wrapMain(R"(<Sequence><Repeat num_cycles="{x}"><AlwaysSuccess/></Repeat>
                                    <RunOnce then_skip="{x}"><AlwaysSuccess/></RunOnce></Sequence>)")),
-              HasSubstr("blackboard entry [x] was first declared with type [int] and port 'then_skip' uses it as [bool]"));
+      HasSubstr("blackboard entry [x] was first declared with type [int] and port 'then_skip' uses it as [bool]"));
 }
 
 TEST(LoaderErrors, TestConditionScriptAllowsOnlySuccessAndFailure)
@@ -144,7 +151,8 @@ TEST(LoaderErrors, TestConditionScriptAllowsOnlySuccessAndFailure)
 TEST(LoaderErrors, IncludeProblems)
 {
   const std::string dir = tmpDir();
-  writeFile(dir + "/a.xml", R"(<root><include path="b.xml"/><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)");
+  writeFile(dir + "/a.xml",
+            R"(<root><include path="b.xml"/><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)");
   writeFile(dir + "/b.xml", R"(<root><include path="a.xml"/></root>)");
   NodeFactory f;
   try
@@ -164,7 +172,8 @@ TEST(Loader, IncludeIsRelativeToTheIncludingFile)
 {
   const std::string dir = tmpDir();
   std::filesystem::create_directories(dir + "/sub");
-  writeFile(dir + "/sub/lib.xml", R"(<root><BehaviorTree ID="Lib"><TestAction name="L" script="S"/></BehaviorTree></root>)");
+  writeFile(dir + "/sub/lib.xml",
+            R"(<root><BehaviorTree ID="Lib"><TestAction name="L" script="S"/></BehaviorTree></root>)");
   writeFile(dir + "/main.xml", R"(<root BTCPP_format="4" main_tree_to_execute="Main"><include path="sub/lib.xml"/>
       <BehaviorTree ID="Main"><SubTree ID="Lib"/></BehaviorTree></root>)");
   TraceRunner r;
@@ -186,7 +195,7 @@ TEST(Loader, RegisteredTreesAreUsableByCreateTree)
   NodeFactory f;
   f.registerBehaviorTreeFromText(R"(<root><BehaviorTree ID="T1"><AlwaysSuccess/></BehaviorTree>
       <BehaviorTree ID="T2"><SubTree ID="T1"/></BehaviorTree></root>)");
-  EXPECT_EQ(f.registeredBehaviorTrees(), (std::vector<std::string>{ "T1", "T2" }));
+  EXPECT_EQ(f.registeredBehaviorTrees(), (std::vector<std::string> { "T1", "T2" }));
   Tree t = f.createTree("T2");
   EXPECT_EQ(t.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_THROW(f.createTree("T3"), LoadError);
@@ -239,16 +248,19 @@ TEST(Loader, ExpanderRewritesMacroElements)
 {
   NodeFactory f;
   registerTestLeaves(f, nullptr);
-  f.registerExpander("Twice", [](const XmlElement& e, ExpansionContext&) {
-    XmlElement seq;
-    seq.tag = "Sequence";
-    seq.file = e.file;
-    seq.line = e.line;
-    seq.children = { e.children.front(), e.children.front() };
-    return seq;
-  });
+  f.registerExpander("Twice",
+                     [](const XmlElement& e, ExpansionContext&)
+                     {
+                       XmlElement seq;
+                       seq.tag = "Sequence";
+                       seq.file = e.file;
+                       seq.line = e.line;
+                       seq.children = { e.children.front(), e.children.front() };
+                       return seq;
+                     });
   const std::string xml = wrapMain(R"(<Twice><AlwaysSuccess/></Twice>)");
-  EXPECT_THAT(f.expandToXml(xml), HasSubstr("<Sequence>\n      <AlwaysSuccess/>\n      <AlwaysSuccess/>\n    </Sequence>"));
+  EXPECT_THAT(f.expandToXml(xml),
+              HasSubstr("<Sequence>\n      <AlwaysSuccess/>\n      <AlwaysSuccess/>\n    </Sequence>"));
   EXPECT_EQ(f.createTreeFromText(xml).tickOnce(), NodeStatus::SUCCESS);
 }
 

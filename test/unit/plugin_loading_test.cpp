@@ -2,9 +2,9 @@
 // ctest sets ROS_PACKAGE_PATH and CMAKE_PREFIX_PATH to the test package and its build.
 #include <gtest/gtest.h>
 
+#include "../unit/test_plugin_env.h"
 #include "adaptive_bt/adaptive_runtime.h"
 #include "adaptive_bt/plugin_loader.h"
-#include "../unit/test_plugin_env.h"
 
 [[maybe_unused]] static const bool kTestPluginEnv = abt_test::setUpTestPluginEnvironment();
 

@@ -82,7 +82,7 @@ Point2 convertFromString<Point2>(StringView text)
   const auto parts = splitString(text, ',');
   if (parts.size() != 2)
     throw RuntimeError("expected 'x,y'");
-  return Point2{ convertFromString<double>(parts[0]), convertFromString<double>(parts[1]) };
+  return Point2 { convertFromString<double>(parts[0]), convertFromString<double>(parts[1]) };
 }
 }  // namespace adaptive_bt
 
@@ -91,9 +91,8 @@ TEST(Ports, LiteralsBlackboardDefaultsAndOutputs)
   NodeFactory f;
   Captured c;
   f.registerScriptingEnum("FAST", int(Mode::FAST));
-  f.registerBuilder(makeManifest<PortsProbe>("Probe"), [&c](const std::string& n, const NodeConfig& cfg) {
-    return std::make_unique<PortsProbe>(n, cfg, &c);
-  });
+  f.registerBuilder(makeManifest<PortsProbe>("Probe"), [&c](const std::string& n, const NodeConfig& cfg)
+                    { return std::make_unique<PortsProbe>(n, cfg, &c); });
   Tree t = f.createTreeFromText(wrapMain(R"(<Sequence>
       <Script code="dd := 2.5; txt := 'from bb'"/>
       <Probe d="{dd}" b="true" s="{txt}" v="1;2.5;-3" names="a;b;c" p="1.5,-2" mode="FAST" out="{result}"/>
@@ -103,8 +102,8 @@ TEST(Ports, LiteralsBlackboardDefaultsAndOutputs)
   EXPECT_DOUBLE_EQ(c.d, 2.5);
   EXPECT_TRUE(c.b);
   EXPECT_EQ(c.s, "from bb");
-  EXPECT_EQ(c.v, (std::vector<double>{ 1, 2.5, -3 }));
-  EXPECT_EQ(c.names, (std::vector<std::string>{ "a", "b", "c" }));
+  EXPECT_EQ(c.v, (std::vector<double> { 1, 2.5, -3 }));
+  EXPECT_EQ(c.names, (std::vector<std::string> { "a", "b", "c" }));
   EXPECT_DOUBLE_EQ(c.p.y, -2);
   EXPECT_EQ(c.mode, Mode::FAST);
   EXPECT_NE(c.missing_error.find("port [never_set] has no value"), std::string::npos) << c.missing_error;
@@ -116,9 +115,8 @@ TEST(Ports, ErrorsNameThePortAndTheEntry)
 {
   NodeFactory f;
   Captured c;
-  f.registerBuilder(makeManifest<PortsProbe>("Probe"), [&c](const std::string& n, const NodeConfig& cfg) {
-    return std::make_unique<PortsProbe>(n, cfg, &c);
-  });
+  f.registerBuilder(makeManifest<PortsProbe>("Probe"), [&c](const std::string& n, const NodeConfig& cfg)
+                    { return std::make_unique<PortsProbe>(n, cfg, &c); });
   Tree t = f.createTreeFromText(wrapMain(R"(<Probe d="{nothing}"/>)"));
   try
   {
@@ -139,7 +137,7 @@ TEST(Ports, RuntimeRegisteredConverter)
   {
     int r = 0;
   };
-  registerStringConverter<Rgb>([](StringView t) { return Rgb{ convertFromString<int>(t) * 2 }; });
+  registerStringConverter<Rgb>([](StringView t) { return Rgb { convertFromString<int>(t) * 2 }; });
   EXPECT_EQ(convertFromString<Rgb>("21").r, 42);
 }
 

@@ -106,13 +106,15 @@ class InvariantChecker : public StatusObserver
 public:
   explicit InvariantChecker(const Tree& tree)
   {
-    tree.applyVisitor([this](TreeNode& n) {
-      if (n.type() == NodeType::CONTROL)
-        for (TreeNode* c : static_cast<ControlNode&>(n).children())
-          parent_[c] = &n;
-      if (n.type() == NodeType::DECORATOR || n.type() == NodeType::SUBTREE)
-        parent_[static_cast<DecoratorNode&>(n).child()] = &n;
-    });
+    tree.applyVisitor(
+        [this](TreeNode& n)
+        {
+          if (n.type() == NodeType::CONTROL)
+            for (TreeNode* c : static_cast<ControlNode&>(n).children())
+              parent_[c] = &n;
+          if (n.type() == NodeType::DECORATOR || n.type() == NodeType::SUBTREE)
+            parent_[static_cast<DecoratorNode&>(n).child()] = &n;
+        });
     tree.applyVisitor([this](TreeNode& n) { all_.push_back(&n); });
   }
 

@@ -1,8 +1,9 @@
 // The scripting language: BT.CPP 4 operators, precedence, types and every error path.
+#include "adaptive_bt/core/script.h"
+
 #include <gtest/gtest.h>
 
 #include "adaptive_bt/core/blackboard.h"
-#include "adaptive_bt/core/script.h"
 
 using namespace adaptive_bt;
 
@@ -11,7 +12,7 @@ namespace
 struct Env
 {
   Blackboard::Ptr bb = Blackboard::create();
-  ScriptingEnums enums{ { "RED", 1 }, { "GREEN", 2 } };
+  ScriptingEnums enums { { "RED", 1 }, { "GREEN", 2 } };
   Any eval(const std::string& code) { return Script::parse(code).evaluate({ bb.get(), &enums }); }
   std::string error(const std::string& code)
   {

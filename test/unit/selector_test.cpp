@@ -26,7 +26,7 @@ std::shared_ptr<Strategy> makeStrategy(const std::string& name, std::map<std::st
 
 struct Fixture
 {
-  SqliteExperienceStore store{ ":memory:" };
+  SqliteExperienceStore store { ":memory:" };
   int64_t trial = 0;
   std::shared_ptr<Strategy> low = makeStrategy("low", { { "joints", "wrist" },
                                                         { "effort_limits_nm", "10" },
@@ -220,8 +220,8 @@ TEST(FixedOrderSelector, FirstNotRuledOutInTheTrial)
 {
   Fixture f;
   auto sel = std::make_shared<selectors::FixedOrderSelector>();
-  sel->initialize("fixed", "adaptive_bt/FixedOrderSelector", ParameterMap(std::map<std::string, std::string>{ { "order", "low;high" } }),
-                  ResourceRegistry());
+  sel->initialize("fixed", "adaptive_bt/FixedOrderSelector",
+                  ParameterMap(std::map<std::string, std::string> { { "order", "low;high" } }), ResourceRegistry());
   SelectionRequest r = f.request(1.0);
   EXPECT_EQ(sel->select(r).strategy, "low");
   // A bounded motion or a regrasp does not rule low torque out; an effort limit does.
@@ -238,8 +238,8 @@ TEST(FixedOrderSelector, FirstNotRuledOutInTheTrial)
   EXPECT_FALSE(sel->select(r).feasible);
 
   auto bad = std::make_shared<selectors::FixedOrderSelector>();
-  bad->initialize("fixed", "adaptive_bt/FixedOrderSelector", ParameterMap(std::map<std::string, std::string>{ { "order", "low;medium" } }),
-                  ResourceRegistry());
+  bad->initialize("fixed", "adaptive_bt/FixedOrderSelector",
+                  ParameterMap(std::map<std::string, std::string> { { "order", "low;medium" } }), ResourceRegistry());
   EXPECT_THROW(bad->select(f.request(1.0)), RuntimeError);
 }
 
@@ -248,8 +248,8 @@ TEST(PluginParameters, UnknownAndMalformedParametersAreRejected)
   auto s = std::make_shared<selectors::CostMinimizingSelector>();
   try
   {
-    s->initialize("sel", "adaptive_bt/CostMinimizingSelector", ParameterMap(std::map<std::string, std::string>{ { "speed_alpha", "1" } }),
-                  ResourceRegistry());
+    s->initialize("sel", "adaptive_bt/CostMinimizingSelector",
+                  ParameterMap(std::map<std::string, std::string> { { "speed_alpha", "1" } }), ResourceRegistry());
     FAIL();
   }
   catch (const RuntimeError& e)
@@ -258,6 +258,8 @@ TEST(PluginParameters, UnknownAndMalformedParametersAreRejected)
                                     "'speed_alpha'; known parameters: speed_alphas"));
   }
   auto t = std::make_shared<selectors::CostMinimizingSelector>();
-  EXPECT_THROW(t->initialize("sel", "x", ParameterMap(std::map<std::string, std::string>{ { "speed_alphas", "0.1;abc" } }), ResourceRegistry()),
-               RuntimeError);
+  EXPECT_THROW(
+      t->initialize("sel", "x", ParameterMap(std::map<std::string, std::string> { { "speed_alphas", "0.1;abc" } }),
+                    ResourceRegistry()),
+      RuntimeError);
 }

@@ -26,7 +26,8 @@ TEST(SemanticsExamples, E1_SequenceWithMemoryInsideReactiveFallback)
 TEST(SemanticsExamples, E2_RetryUntilSuccessfulWithAsyncChild)
 {
   TraceRunner r;
-  r.load(wrapMain(R"(<RetryUntilSuccessful num_attempts="3"><TestAction name="A" script="R,F,R,S"/></RetryUntilSuccessful>)"));
+  r.load(wrapMain(
+      R"(<RetryUntilSuccessful num_attempts="3"><TestAction name="A" script="R,F,R,S"/></RetryUntilSuccessful>)"));
   EXPECT_EQ(r.run("t,t,t,t,t"),
             lines({ "tick 1 -> RUNNING | A:R", "tick 2 -> RUNNING | A:F A:R", "tick 3 -> SUCCESS | A:S",
                     "tick 4 -> SUCCESS | A:S", "tick 5 -> SUCCESS | A:S" }));
@@ -36,8 +37,7 @@ TEST(SemanticsExamples, E3_RepeatYieldsWithTickExactlyOnce)
 {
   TraceRunner r;
   r.load(wrapMain(R"(<Repeat num_cycles="2"><TestAction name="A" script="S"/></Repeat>)"));
-  EXPECT_EQ(r.run("t,t,t"),
-            lines({ "tick 1 -> RUNNING | A:S", "tick 2 -> SUCCESS | A:S", "tick 3 -> RUNNING | A:S" }));
+  EXPECT_EQ(r.run("t,t,t"), lines({ "tick 1 -> RUNNING | A:S", "tick 2 -> SUCCESS | A:S", "tick 3 -> RUNNING | A:S" }));
 }
 
 TEST(SemanticsExamples, E3b_RepeatWithTickOnceTicksAgainAtOnce)

@@ -18,7 +18,10 @@ using ::testing::HasSubstr;
 
 namespace
 {
-Eigen::VectorXd forward() { return (Eigen::VectorXd(6) << 0, 1.5, -1.0, -0.54, 0, 0).finished(); }
+Eigen::VectorXd forward()
+{
+  return (Eigen::VectorXd(6) << 0, 1.5, -1.0, -0.54, 0, 0).finished();
+}
 
 Eigen::VectorXd randomConfig(const ArmModel& arm, std::mt19937& rng)
 {
@@ -227,7 +230,7 @@ TEST(Valve, TorqueCurveShape)
   }
   EXPECT_NEAR(v.seatTorque(closed), p.tau_tight_nm, 1e-9);
   EXPECT_LT(v.seatTorque(closed - p.seat_contact_rad / 2), 0.25 * p.tau_tight_nm);  // exponential: steep at the end
-  EXPECT_NEAR(v.seatTorque(closed + 0.01), p.tau_tight_nm + 5.0, 1e-9);           // the wall, 500 N·m/rad
+  EXPECT_NEAR(v.seatTorque(closed + 0.01), p.tau_tight_nm + 5.0, 1e-9);             // the wall, 500 N·m/rad
   // Stiction from rest, then running friction (closing: negative = resists).
   EXPECT_NEAR(v.torqueAt(v.angle() + 0.001, 0.5), -(1.5 * 0.15 + 0.005), 1e-12);
   v.moveTo(v.angle() + 0.001, 0.5);
@@ -316,13 +319,15 @@ TEST(Simulator, BaseDeviationGrowsWithWrenchAndReach)
   CompliantBase& base = sim.base();
   Vector6d w = Vector6d::Zero();
   w[0] = 20.0;
-  auto deviation = [&](const Vector6d& wrench, const Eigen::VectorXd& q) {
+  auto deviation = [&](const Vector6d& wrench, const Eigen::VectorXd& q)
+  {
     const Eigen::Isometry3d tool = sim.arm().toolPose(q);
     return ((base.deflectedMount(wrench) * tool).translation() - (base.nominalMount() * tool).translation()).norm();
   };
   // The same tool orientation, 0.2 m further out: the tilt moves the far one more.
   const Eigen::Isometry3d ref = sim.arm().toolPose(forward());
-  auto placed = [&](double dx) {
+  auto placed = [&](double dx)
+  {
     Eigen::Isometry3d t = ref;
     t.translation().x() += dx;
     const auto ik = sim.arm().inverseKinematics(t, forward());
@@ -392,8 +397,8 @@ TEST(Simulator, FragileItemIsDamagedByTooStrongAGrip)
   orange.mass_kg = 0.14;
   orange.width_m = 0.072;
   orange.grip_force_limit_n = 30.0;
-  scene.items.push_back({ orange, Eigen::Translation3d(probe.plannedToolPoseWorld().translation()) *
-                                      Eigen::Quaterniond::Identity() });
+  scene.items.push_back(
+      { orange, Eigen::Translation3d(probe.plannedToolPoseWorld().translation()) * Eigen::Quaterniond::Identity() });
   Simulator gentle(scene);
   gentle.commandGripper(true, 1.0);  // 18 N
   gentle.stepFor(1.0);
@@ -411,7 +416,7 @@ TEST(Simulator, EStopPressedByTheToolLatches)
   const Eigen::Isometry3d tool = probe.plannedToolPoseWorld();
   EStopSpec spec;
   spec.params = EStopParams();
-  spec.axis_out_world = -tool.linear().col(0);         // facing the tool
+  spec.axis_out_world = -tool.linear().col(0);  // facing the tool
   spec.cap_world = tool.translation() + 0.005 * tool.linear().col(0);
   scene.estops.push_back(spec);
   Simulator sim(scene);
@@ -428,7 +433,8 @@ TEST(Simulator, EStopPressedByTheToolLatches)
 
 TEST(Simulator, DeterministicForASeedAndNoisy)
 {
-  auto run = [](uint64_t seed) {
+  auto run = [](uint64_t seed)
+  {
     ValveRig rig(1.0, 0.05);
     rig.scene.seed = seed;
     rig.sim = std::make_unique<Simulator>(rig.scene);
@@ -451,7 +457,8 @@ TEST(Simulator, InjectedFaultsShowInTheReadings)
 {
   SceneConfig scene;
   scene.sensors.effort_noise_nm = 0.0;
-  auto fault = [](Fault::Type type, double start_s, double duration_s, int joint = -1, double magnitude = 0.0) {
+  auto fault = [](Fault::Type type, double start_s, double duration_s, int joint = -1, double magnitude = 0.0)
+  {
     Fault f;
     f.type = type;
     f.start_s = start_s;

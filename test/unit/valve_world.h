@@ -23,10 +23,10 @@ struct ValveWorld : public JointStateSource
   // Valve: closing rotation theta (rad); tight at theta_tight.
   double theta_rad = 0.0;
   double theta_tight_rad = 4.0;
-  double seating_start_rad = 3.6;   // running friction below, a steep ramp above
+  double seating_start_rad = 3.6;  // running friction below, a steep ramp above
   double friction_nm = 1.0;
-  double seated_torque_nm = 25.0;   // at theta_tight
-  double breakaway_nm = 20.0;       // to open a seated valve
+  double seated_torque_nm = 25.0;  // at theta_tight
+  double breakaway_nm = 20.0;      // to open a seated valve
   double breakaway_zone_rad = 0.1;
 
   // Twist command of the running strategy.
@@ -63,8 +63,8 @@ struct ValveWorld : public JointStateSource
         return std::numeric_limits<double>::infinity();
       if (theta_rad < seating_start_rad)
         return friction_nm;
-      return friction_nm + (seated_torque_nm - friction_nm) * (theta_rad - seating_start_rad) /
-                               (theta_tight_rad - seating_start_rad);
+      return friction_nm +
+             (seated_torque_nm - friction_nm) * (theta_rad - seating_start_rad) / (theta_tight_rad - seating_start_rad);
     }
     return theta_rad > theta_tight_rad - breakaway_zone_rad ? breakaway_nm : friction_nm;
   }
@@ -166,7 +166,7 @@ public:
   {
   public:
     TwistNode(const std::string& name, const NodeConfig& config, TestTwistStrategy* owner)
-      : StatefulActionNode(name, config), owner_(owner)
+        : StatefulActionNode(name, config), owner_(owner)
     {
     }
     static PortsList providedPorts() { return {}; }
@@ -239,9 +239,8 @@ protected:
   {
     TestTwistStrategy* self = this;
     factory.registerBuilder(makeManifest<TwistNode>(nodeId("Twist")),
-                            [self](const std::string& name, const NodeConfig& config) {
-                              return std::make_unique<TwistNode>(name, config, self);
-                            });
+                            [self](const std::string& name, const NodeConfig& config)
+                            { return std::make_unique<TwistNode>(name, config, self); });
   }
 
 private:

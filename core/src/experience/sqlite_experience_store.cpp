@@ -142,7 +142,10 @@ struct BinMax
   }
 };
 
-int64_t binOf(double state, double width) { return int64_t(std::floor(state / width)); }
+int64_t binOf(double state, double width)
+{
+  return int64_t(std::floor(state / width));
+}
 
 }  // namespace
 
@@ -216,7 +219,7 @@ struct SqliteExperienceStore::Cache
 SqliteExperienceStore::SqliteExperienceStore(const std::string& path) : SqliteExperienceStore(path, Options()) {}
 
 SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Options& options)
-  : path_(path), options_(options), cache_(std::make_unique<Cache>())
+    : path_(path), options_(options), cache_(std::make_unique<Cache>())
 {
   const int flags = options.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK)
@@ -319,7 +322,8 @@ void SqliteExperienceStore::createOrCheckSchema()
 void SqliteExperienceStore::refreshIfChanged() const
 {
   // Called before every query: the prepared statement is kept (preparing costs microseconds).
-  if (!data_version_stmt_ && sqlite3_prepare_v2(db_, "PRAGMA data_version", -1, &data_version_stmt_, nullptr) != SQLITE_OK)
+  if (!data_version_stmt_ &&
+      sqlite3_prepare_v2(db_, "PRAGMA data_version", -1, &data_version_stmt_, nullptr) != SQLITE_OK)
     throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
   int64_t version = 0;
   const int rc = sqlite3_step(data_version_stmt_);
@@ -417,10 +421,10 @@ void SqliteExperienceStore::declareTask(const std::string& task, double state_bi
       std::string held;
       for (const auto& n : it->second.joint_names)
         held += (held.empty() ? "" : ";") + n;
-      throw ExperienceStoreError("experience store " + path_ + ": task '" + task + "' was recorded with state bin width " +
-                                 formatDouble(it->second.bin_width) + " and joints [" + held + "], now declared with " +
-                                 formatDouble(state_bin_width) + " and [" + names +
-                                 "]; use a new store or the same configuration");
+      throw ExperienceStoreError("experience store " + path_ + ": task '" + task +
+                                 "' was recorded with state bin width " + formatDouble(it->second.bin_width) +
+                                 " and joints [" + held + "], now declared with " + formatDouble(state_bin_width) +
+                                 " and [" + names + "]; use a new store or the same configuration");
     }
     return;
   }
@@ -527,7 +531,8 @@ int64_t SqliteExperienceStore::recordAttempt(const AttemptRecord& a)
 
   // The cache follows only after the commit succeeded.
   auto& sd = cache_->data[{ a.task, a.strategy }];
-  cache_->addProgress(sd.progress[a.trial_id], a.outcome, a.cause, a.duration_s, std::fabs(a.end_state - a.start_state));
+  cache_->addProgress(sd.progress[a.trial_id], a.outcome, a.cause, a.duration_s,
+                      std::fabs(a.end_state - a.start_state));
   auto& trial_bins = sd.raw_bins[a.trial_id];
   for (const auto& [bin, m] : bins)
     trial_bins[bin].merge(m.max_abs, m.samples);
@@ -561,9 +566,9 @@ void SqliteExperienceStore::recordStateOffset(int64_t trial_id, double offset)
 void SqliteExperienceStore::endTrial(int64_t trial_id, bool success, const std::string& reason, int counted_attempts,
                                      double duration_s)
 {
-  Statement s(db_,
-              "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) VALUES(?, ?, ?, ?, ?)",
-              path_);
+  Statement s(
+      db_, "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) VALUES(?, ?, ?, ?, ?)",
+      path_);
   s.bind(1, trial_id).bind(2, int64_t(success ? 1 : 0)).bind(3, reason).bind(4, int64_t(counted_attempts));
   s.bind(5, duration_s).run();
 }
@@ -581,10 +586,12 @@ std::vector<EffortBin> SqliteExperienceStore::effortProfile(const ExperienceView
   const double width = task_it->second.bin_width;
   auto& sd = data_it->second;
 
-  auto emit = [&](const std::map<int64_t, BinMax>& bins) {
+  auto emit = [&](const std::map<int64_t, BinMax>& bins)
+  {
     for (auto it = bins.lower_bound(binOf(state_lo, width)); it != bins.end() && double(it->first) * width <= state_hi;
          ++it)
-      out.push_back({ double(it->first) * width, double(it->first + 1) * width, it->second.max_abs, it->second.samples });
+      out.push_back(
+          { double(it->first) * width, double(it->first + 1) * width, it->second.max_abs, it->second.samples });
   };
 
   if (!view.include_earlier_trials)

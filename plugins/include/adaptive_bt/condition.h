@@ -21,7 +21,7 @@ enum class ConditionKind
 /// What a condition sees when checked.
 struct ConditionContext
 {
-  const std::string* task = nullptr;        ///< the adaptive task checking it
+  const std::string* task = nullptr;          ///< the adaptive task checking it
   const Strategy* active_strategy = nullptr;  ///< the strategy running now (never null while one runs)
   double now_s = 0.0;                         ///< clock of the tree
   double attempt_elapsed_s = 0.0;

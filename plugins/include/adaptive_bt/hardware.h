@@ -11,7 +11,7 @@ namespace adaptive_bt
 /// Measurements of one control period.
 struct HardwareState
 {
-  double stamp_s = -1.0;  ///< the hardware's clock (simulated time for the simulator)
+  double stamp_s = -1.0;                 ///< the hardware's clock (simulated time for the simulator)
   std::vector<std::string> joint_names;  ///< arm joints, then the gripper
   std::vector<double> position_rad;
   std::vector<double> velocity_rad_s;

@@ -19,7 +19,7 @@ class ParameterMap
 public:
   ParameterMap() = default;
   explicit ParameterMap(std::map<std::string, std::string> values, std::string owner = {})
-    : values_(std::move(values)), owner_(std::move(owner))
+      : values_(std::move(values)), owner_(std::move(owner))
   {
   }
 

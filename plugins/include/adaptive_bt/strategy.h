@@ -21,7 +21,7 @@ struct JointEffortLimit
 /// Durations used while no attempt of the strategy has been recorded.
 struct NominalTiming
 {
-  double attempt_duration_s = 10.0;  ///< one attempt, setup to retract
+  double attempt_duration_s = 10.0;   ///< one attempt, setup to retract
   double progress_per_attempt = 1.0;  ///< task-state change of one full attempt (e.g. rad)
   double overhead_s = 5.0;            ///< approach + grasp + retract: the cost of a switch
 };

@@ -30,9 +30,9 @@ struct SelectionRequest
   std::vector<const Strategy*> candidates;  ///< in the order the task lists them
   const ExperienceStore* store = nullptr;   ///< may be null: no data
   ExperienceView view;
-  std::vector<std::string> joint_names;  ///< order of effort vectors in the store
-  double window_lo = 0.0;                ///< s_L: the window s_L <= s' − s <= s_U
-  double window_hi = 0.0;                ///< s_U
+  std::vector<std::string> joint_names;        ///< order of effort vectors in the store
+  double window_lo = 0.0;                      ///< s_L: the window s_L <= s' − s <= s_U
+  double window_hi = 0.0;                      ///< s_U
   std::vector<AttemptSummary> trial_attempts;  ///< this trial so far
 };
 

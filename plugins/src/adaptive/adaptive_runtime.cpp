@@ -60,7 +60,10 @@ std::string jsonNumber(double v)
   return formatDouble(v);
 }
 
-std::string q(const std::string& s) { return "\"" + jsonEscape(s) + "\""; }
+std::string q(const std::string& s)
+{
+  return "\"" + jsonEscape(s) + "\"";
+}
 
 bool isIdentifier(const std::string& s)
 {
@@ -357,7 +360,9 @@ struct AdaptiveRuntime::Impl
     if (store)
     {
       store->declareTask(task, s.bin_width, s.joint_names);
-      TrialScope scope{ options.run, task, options.ablation, options.device_instance, options.seed, options.trial_index };
+      TrialScope scope {
+        options.run, task, options.ablation, options.device_instance, options.seed, options.trial_index
+      };
       fresh.report.trial_id = store->beginTrial(scope);
     }
     runs[task] = std::move(fresh);
@@ -440,8 +445,8 @@ struct AdaptiveRuntime::Impl
       return false;
     }
     if (std::find(s.strategies.begin(), s.strategies.end(), choice.strategy) == s.strategies.end())
-      throw RuntimeError("selector '" + s.selector + "' chose '" + choice.strategy + "', which is not a strategy of task '" +
-                         task + "'");
+      throw RuntimeError("selector '" + s.selector + "' chose '" + choice.strategy +
+                         "', which is not a strategy of task '" + task + "'");
     if (r.pending_switch_index >= 0)
     {
       const bool same = r.report.attempts[size_t(r.pending_switch_index)].record.strategy == choice.strategy;
@@ -450,8 +455,8 @@ struct AdaptiveRuntime::Impl
     if (r.report.counted_attempts >= s.max_attempts)
     {
       r.aborted = true;
-      r.report.exit_reason = "attempts exhausted: " + std::to_string(r.report.counted_attempts) + " counted attempts of " +
-                             std::to_string(s.max_attempts) + " allowed";
+      r.report.exit_reason = "attempts exhausted: " + std::to_string(r.report.counted_attempts) +
+                             " counted attempts of " + std::to_string(s.max_attempts) + " allowed";
       ev.type = RuntimeEvent::Type::SELECTION_FAILED;
       ev.counted_attempts = r.report.counted_attempts;
       ev.selection = std::move(choice);
@@ -686,7 +691,7 @@ struct AdaptiveRuntime::Impl
     }
     if (store && rep.counted_decided)
       store->recordAccounting(id, rep.counted);
-    AttemptSummary summary{ a.strategy, a.outcome, a.cause, a.ended_by, a.start_state, a.end_state };
+    AttemptSummary summary { a.strategy, a.outcome, a.cause, a.ended_by, a.start_state, a.end_state };
     r.summaries.push_back(summary);
     a.samples.clear();
     a.samples.shrink_to_fit();
@@ -782,7 +787,7 @@ class AttemptLoopNode : public DecoratorNode
 {
 public:
   AttemptLoopNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : DecoratorNode(name, config), impl_(std::move(impl))
+      : DecoratorNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts()
@@ -837,7 +842,7 @@ class SelectStrategyNode : public SyncActionNode
 {
 public:
   SelectStrategyNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : SyncActionNode(name, config), impl_(std::move(impl))
+      : SyncActionNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts()
@@ -872,7 +877,7 @@ class CheckConditionNode : public ConditionNode
 {
 public:
   CheckConditionNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : ConditionNode(name, config), impl_(std::move(impl))
+      : ConditionNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts()
@@ -906,7 +911,7 @@ class RecordAttemptSampleNode : public ConditionNode
 {
 public:
   RecordAttemptSampleNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : ConditionNode(name, config), impl_(std::move(impl))
+      : ConditionNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts() { return { InputPort<std::string>("task", "the adaptive task") }; }
@@ -929,7 +934,7 @@ class MarkTaskDoneNode : public SyncActionNode
 {
 public:
   MarkTaskDoneNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : SyncActionNode(name, config), impl_(std::move(impl))
+      : SyncActionNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts() { return { InputPort<std::string>("task", "the adaptive task") }; }
@@ -949,7 +954,7 @@ class CheckTaskDoneNode : public ConditionNode
 {
 public:
   CheckTaskDoneNode(const std::string& name, const NodeConfig& config, ImplPtr impl)
-    : ConditionNode(name, config), impl_(std::move(impl))
+      : ConditionNode(name, config), impl_(std::move(impl))
   {
   }
   static PortsList providedPorts() { return { InputPort<std::string>("task", "the adaptive task") }; }
@@ -967,9 +972,8 @@ private:
 template <typename T>
 void registerRuntimeNode(NodeFactory& f, const ImplPtr& impl, const std::string& id, const std::string& description)
 {
-  f.registerBuilder(makeManifest<T>(id, description), [impl](const std::string& name, const NodeConfig& config) {
-    return std::make_unique<T>(name, config, impl);
-  });
+  f.registerBuilder(makeManifest<T>(id, description), [impl](const std::string& name, const NodeConfig& config)
+                    { return std::make_unique<T>(name, config, impl); });
 }
 
 }  // namespace
@@ -981,9 +985,8 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
   const std::string& file = e.fileName();
   auto fail = [&](int line, const std::string& msg) { return LoadError(file, line, msg); };
 
-  static const std::set<std::string> task_attrs = { "name",           "max_attempts",    "selector",
-                                                    "estimator",      "state_window",    "state_bin_width",
-                                                    "max_total_attempts" };
+  static const std::set<std::string> task_attrs = { "name",         "max_attempts",    "selector",          "estimator",
+                                                    "state_window", "state_bin_width", "max_total_attempts" };
   for (const auto& [key, value] : e.attributes)
     if (!task_attrs.count(key))
       throw fail(e.line, "<AdaptiveTask>: unknown attribute '" + key +
@@ -1037,7 +1040,8 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
   const XmlElement* exit = nullptr;
   const XmlElement* recovery = nullptr;
   auto pluginElement = [&](const XmlElement& c, std::string& name_out, const std::string*& type_out,
-                           std::map<std::string, std::string>& params) {
+                           std::map<std::string, std::string>& params)
+  {
     const std::string* n = c.attribute("name");
     if (!n || n->empty())
       throw fail(c.line, "<" + c.tag + "> needs a name attribute (the instance name)");
@@ -1123,7 +1127,8 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
   if (s.strategies.empty())
     throw fail(e.line, "<AdaptiveTask name=\"" + s.name + "\"> has no <Strategy>");
   if (s.selector.empty())
-    throw fail(e.line, "<AdaptiveTask name=\"" + s.name + "\"> names no selector (a <Selector> element or selector=\"NAME\")");
+    throw fail(e.line,
+               "<AdaptiveTask name=\"" + s.name + "\"> names no selector (a <Selector> element or selector=\"NAME\")");
   if (!selectors.count(s.selector))
     throw fail(e.line, "<AdaptiveTask name=\"" + s.name + "\">: selector '" + s.selector + "' does not exist");
   if (!s.estimator.empty() && !estimators.count(s.estimator))
@@ -1172,10 +1177,9 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
   XmlElement attempt = element("Sequence", e, { { "name", T + ".Attempt" } });
   if (setup)
     attempt.children.push_back(setup->children.front());
-  attempt.children.push_back(element("SelectStrategy", e,
-                                     { taskAttr,
-                                       { "strategy", "{" + strategy_key + "}" },
-                                       { "parameter", "{" + parameter_key + "}" } }));
+  attempt.children.push_back(
+      element("SelectStrategy", e,
+              { taskAttr, { "strategy", "{" + strategy_key + "}" }, { "parameter", "{" + parameter_key + "}" } }));
 
   XmlElement strategy_conditions = element("ReactiveSequence", e, { { "name", T + ".StrategyConditions" } });
   strategy_conditions.children.push_back(element("RecordAttemptSample", e, { taskAttr }));
@@ -1214,7 +1218,8 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
         conditions[instance] = { oc.condition, st.type() + "#" + oc.name, oc.params };
       }
       own_conditions.children.push_back(element("CheckCondition", e, { taskAttr, { "condition", instance } }));
-      if (std::find(s.strategy_conditions.begin(), s.strategy_conditions.end(), instance) == s.strategy_conditions.end())
+      if (std::find(s.strategy_conditions.begin(), s.strategy_conditions.end(), instance) ==
+          s.strategy_conditions.end())
         own_condition_names.push_back(instance);
     }
     if (!own_conditions.children.empty())
@@ -1231,7 +1236,8 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
       {
         throw fail(e.line, ex.what());
       }
-      XmlElement seq = element("ReactiveSequence", e, { { "name", sn + ".Conditions" }, { "_successIf", not_selected } });
+      XmlElement seq =
+          element("ReactiveSequence", e, { { "name", sn + ".Conditions" }, { "_successIf", not_selected } });
       for (auto& c : own_root.children)
       {
         if (c.tag == "CheckCondition" && !c.attribute("task"))
@@ -1292,7 +1298,7 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& e, ExpansionContext& 
 
 AdaptiveRuntime::AdaptiveRuntime(std::shared_ptr<const ResourceRegistry> resources,
                                  std::shared_ptr<const PluginCatalog> catalog, std::shared_ptr<ExperienceStore> store)
-  : impl_(std::make_shared<Impl>())
+    : impl_(std::make_shared<Impl>())
 {
   impl_->resources = resources ? std::move(resources) : std::make_shared<ResourceRegistry>();
   impl_->catalog = catalog ? std::move(catalog) : std::make_shared<PluginCatalog>();
@@ -1307,12 +1313,15 @@ void AdaptiveRuntime::install(NodeFactory& factory)
     throw LogicError("AdaptiveRuntime::install(): already installed into a factory");
   impl_->factory = &factory;
   std::weak_ptr<Impl> weak = impl_;
-  factory.registerExpander("AdaptiveTask", [weak](const XmlElement& e, ExpansionContext& ctx) {
-    auto impl = weak.lock();
-    if (!impl)
-      throw LoadError(e.fileName(), e.line, "<AdaptiveTask>: the adaptive runtime no longer exists");
-    return impl->expand(e, ctx);
-  });
+  factory.registerExpander("AdaptiveTask",
+                           [weak](const XmlElement& e, ExpansionContext& ctx)
+                           {
+                             auto impl = weak.lock();
+                             if (!impl)
+                               throw LoadError(e.fileName(), e.line,
+                                               "<AdaptiveTask>: the adaptive runtime no longer exists");
+                             return impl->expand(e, ctx);
+                           });
   registerRuntimeNode<AttemptLoopNode>(factory, impl_, "AttemptLoop",
                                        "re-attempts an adaptive task; only counted attempts use up max_attempts");
   registerRuntimeNode<SelectStrategyNode>(factory, impl_, "SelectStrategy",
@@ -1327,15 +1336,24 @@ void AdaptiveRuntime::install(NodeFactory& factory)
                                          "SUCCESS if the task conditions succeeded during this attempt");
 }
 
-void AdaptiveRuntime::setOptions(const RuntimeOptions& options) { impl_->options = options; }
-const RuntimeOptions& AdaptiveRuntime::options() const { return impl_->options; }
+void AdaptiveRuntime::setOptions(const RuntimeOptions& options)
+{
+  impl_->options = options;
+}
+const RuntimeOptions& AdaptiveRuntime::options() const
+{
+  return impl_->options;
+}
 
 void AdaptiveRuntime::setKnownInitialState(const std::string& task, std::optional<double> state)
 {
   impl_->known_initial[task] = state;
 }
 
-void AdaptiveRuntime::setEventSink(std::function<void(const RuntimeEvent&)> sink) { impl_->sink = std::move(sink); }
+void AdaptiveRuntime::setEventSink(std::function<void(const RuntimeEvent&)> sink)
+{
+  impl_->sink = std::move(sink);
+}
 
 void AdaptiveRuntime::addStrategy(const std::string& name, std::shared_ptr<Strategy> strategy, const std::string& type,
                                   const ParameterMap& params)
@@ -1372,6 +1390,9 @@ std::vector<std::string> AdaptiveRuntime::taskNames() const
   return out;
 }
 
-ExperienceStore* AdaptiveRuntime::store() const { return impl_->store.get(); }
+ExperienceStore* AdaptiveRuntime::store() const
+{
+  return impl_->store.get();
+}
 
 }  // namespace adaptive_bt

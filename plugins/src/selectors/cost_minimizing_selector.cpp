@@ -213,9 +213,10 @@ Selection CostMinimizingSelector::onSelect(const SelectionRequest& req)
   {
     std::string why;
     for (const auto& a : sel.assessments)
-      why += (why.empty() ? "" : "; ") + a.strategy + ": " + a.limiting_joint + " reached " + formatRounded(a.effort_nm) +
-             " Nm > safe " + formatRounded(a.limit_nm) + " Nm";
-    sel.reason = "every strategy exceeds a safe effort limit near s=" + formatRounded(req.state.value) + " (" + why + ")";
+      why += (why.empty() ? "" : "; ") + a.strategy + ": " + a.limiting_joint + " reached " +
+             formatRounded(a.effort_nm) + " Nm > safe " + formatRounded(a.limit_nm) + " Nm";
+    sel.reason =
+        "every strategy exceeds a safe effort limit near s=" + formatRounded(req.state.value) + " (" + why + ")";
   }
   return sel;
 }

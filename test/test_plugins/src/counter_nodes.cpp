@@ -1,5 +1,6 @@
 // A node library of an integrator's package: two nodes around a counter on the blackboard.
 #include <adaptive_bt/node_library.h>
+
 #include <pluginlib/class_list_macros.hpp>
 
 namespace adaptive_bt_test_plugins
@@ -24,7 +25,10 @@ class IsAtLeast : public ConditionNode
 {
 public:
   using ConditionNode::ConditionNode;
-  static PortsList providedPorts() { return { InputPort<int>("key", "the counter"), InputPort<int>("value", "threshold") }; }
+  static PortsList providedPorts()
+  {
+    return { InputPort<int>("key", "the counter"), InputPort<int>("value", "threshold") };
+  }
 
 protected:
   NodeStatus tick() override

@@ -20,7 +20,7 @@ public:
   {
   public:
     CountNode(const std::string& name, const adaptive_bt::NodeConfig& config, int ticks)
-      : StatefulActionNode(name, config), ticks_(ticks)
+        : StatefulActionNode(name, config), ticks_(ticks)
     {
     }
     static adaptive_bt::PortsList providedPorts() { return {}; }
@@ -51,9 +51,8 @@ protected:
   {
     const int ticks = ticks_;
     factory.registerBuilder(adaptive_bt::makeManifest<CountNode>(nodeId("Count")),
-                            [ticks](const std::string& name, const adaptive_bt::NodeConfig& config) {
-                              return std::make_unique<CountNode>(name, config, ticks);
-                            });
+                            [ticks](const std::string& name, const adaptive_bt::NodeConfig& config)
+                            { return std::make_unique<CountNode>(name, config, ticks); });
   }
 
 private:

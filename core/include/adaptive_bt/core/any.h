@@ -116,7 +116,7 @@ private:
     int64_t i;
     uint64_t u;
     double d;
-  } num_{};
+  } num_ {};
   std::string str_;
   std::shared_ptr<const void> custom_;
 };

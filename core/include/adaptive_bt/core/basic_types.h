@@ -45,8 +45,14 @@ enum class PortDirection : uint8_t
   INOUT,
 };
 
-inline bool isStatusActive(NodeStatus s) { return s != NodeStatus::IDLE && s != NodeStatus::SKIPPED; }
-inline bool isStatusCompleted(NodeStatus s) { return s == NodeStatus::SUCCESS || s == NodeStatus::FAILURE; }
+inline bool isStatusActive(NodeStatus s)
+{
+  return s != NodeStatus::IDLE && s != NodeStatus::SKIPPED;
+}
+inline bool isStatusCompleted(NodeStatus s)
+{
+  return s == NodeStatus::SUCCESS || s == NodeStatus::FAILURE;
+}
 
 const char* toStr(NodeStatus status);
 const char* toStr(NodeType type);
@@ -98,9 +104,8 @@ private:
 template <typename T, typename Fn>
 void registerStringConverter(Fn fn)
 {
-  StringConverterRegistry::instance().add(typeid(T), [fn](StringView text, void* out) {
-    *static_cast<T*>(out) = fn(text);
-  });
+  StringConverterRegistry::instance().add(typeid(T),
+                                          [fn](StringView text, void* out) { *static_cast<T*>(out) = fn(text); });
 }
 
 namespace detail
@@ -109,12 +114,12 @@ template <typename T>
 T parseNumber(StringView text)
 {
   const StringView t = trim(text);
-  T value{};
+  T value {};
   const char* first = t.data();
   const char* last = t.data() + t.size();
   if (!t.empty() && t.front() == '+')
     ++first;
-  std::from_chars_result res{};
+  std::from_chars_result res {};
   if constexpr (std::is_floating_point_v<T>)
     res = std::from_chars(first, last, value);
   else if (t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'X'))
@@ -124,8 +129,7 @@ T parseNumber(StringView text)
   if (res.ec == std::errc::result_out_of_range)
     throw RuntimeError("number out of range for " + demangle(typeid(T)) + ": '" + std::string(text) + "'");
   if (res.ec != std::errc() || res.ptr != last || t.empty())
-    throw RuntimeError("cannot convert '" + std::string(text) + "' to " + demangle(typeid(T)) +
-                       ": expected a number");
+    throw RuntimeError("cannot convert '" + std::string(text) + "' to " + demangle(typeid(T)) + ": expected a number");
   return value;
 }
 
@@ -176,7 +180,7 @@ struct StringConverterTrait
       {
         if constexpr (std::is_default_constructible_v<T>)
         {
-          T value{};
+          T value {};
           (*conv)(text, &value);
           return value;
         }

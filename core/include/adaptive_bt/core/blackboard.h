@@ -50,9 +50,8 @@ public:
   template <typename T>
   void set(StringView key, const T& value)
   {
-    setAny(key, Any(value), std::is_same_v<T, std::string> || std::is_convertible_v<T, StringView>
-                                ? TypeInfo()
-                                : TypeInfo::create<T>());
+    setAny(key, Any(value),
+           std::is_same_v<T, std::string> || std::is_convertible_v<T, StringView> ? TypeInfo() : TypeInfo::create<T>());
   }
   void setAny(StringView key, Any value, const TypeInfo& info_if_new = TypeInfo());
 
@@ -69,7 +68,7 @@ public:
   template <typename T>
   T get(StringView key) const
   {
-    T out{};
+    T out {};
     if (!get(key, out))
       throw RuntimeError("blackboard entry [" + std::string(key) + "] does not exist or is empty");
     return out;

@@ -26,7 +26,7 @@ class SequenceNode : public ControlNode
 {
 public:
   SequenceNode(const std::string& name, const NodeConfig& config, bool asynch = false)
-    : ControlNode(name, config), asynch_(asynch)
+      : ControlNode(name, config), asynch_(asynch)
   {
   }
 
@@ -80,7 +80,7 @@ class FallbackNode : public ControlNode
 {
 public:
   FallbackNode(const std::string& name, const NodeConfig& config, bool asynch = false)
-    : ControlNode(name, config), asynch_(asynch)
+      : ControlNode(name, config), asynch_(asynch)
   {
   }
 
@@ -349,7 +349,7 @@ class SubTreeNode : public DecoratorNode
 {
 public:
   SubTreeNode(const std::string& name, const NodeConfig& config, std::string subtree_id)
-    : DecoratorNode(name, config), subtree_id_(std::move(subtree_id))
+      : DecoratorNode(name, config), subtree_id_(std::move(subtree_id))
   {
   }
   NodeType type() const override { return NodeType::SUBTREE; }

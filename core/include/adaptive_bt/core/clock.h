@@ -38,7 +38,7 @@ public:
   void set(Duration t) { now_ = t; }
 
 private:
-  Duration now_{ 0 };
+  Duration now_ { 0 };
 };
 
 /// One timer queue per tree, serving Timeout, Delay and Sleep.

@@ -32,7 +32,7 @@ class LoadError : public BehaviorTreeException
 {
 public:
   LoadError(std::string file, int line, const std::string& message)
-    : BehaviorTreeException(format(file, line, message)), file_(std::move(file)), line_(line), detail_(message)
+      : BehaviorTreeException(format(file, line, message)), file_(std::move(file)), line_(line), detail_(message)
   {
   }
   explicit LoadError(const std::string& message) : BehaviorTreeException(message), line_(0), detail_(message) {}

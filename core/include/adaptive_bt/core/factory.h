@@ -65,12 +65,14 @@ public:
   void registerNodeType(const NodeManifest& manifest)
   {
     static_assert(std::is_base_of_v<TreeNode, T>, "T must derive from adaptive_bt::TreeNode");
-    registerBuilder(manifest, [](const std::string& name, const NodeConfig& config) -> std::unique_ptr<TreeNode> {
-      if constexpr (std::is_constructible_v<T, const std::string&, const NodeConfig&>)
-        return std::make_unique<T>(name, config);
-      else
-        return std::make_unique<T>(name);
-    });
+    registerBuilder(manifest,
+                    [](const std::string& name, const NodeConfig& config) -> std::unique_ptr<TreeNode>
+                    {
+                      if constexpr (std::is_constructible_v<T, const std::string&, const NodeConfig&>)
+                        return std::make_unique<T>(name, config);
+                      else
+                        return std::make_unique<T>(name);
+                    });
   }
 
   /// Registers a builder; throws LogicError if the ID is taken or the manifest is incomplete.

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <charconv>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -200,7 +200,7 @@ class NodeExecutionError : public RuntimeError
 {
 public:
   NodeExecutionError(const std::string& node_path, const std::string& node_id, const std::string& message)
-    : RuntimeError("in node '" + node_path + "' (" + node_id + "): " + message), node_path_(node_path)
+      : RuntimeError("in node '" + node_path + "' (" + node_id + "): " + message), node_path_(node_path)
   {
   }
   const std::string& nodePath() const { return node_path_; }
@@ -287,8 +287,7 @@ Result TreeNode::setOutput(StringView port, const T& value)
   const auto key = getRemappedKey(port, *text);
   if (!key)
     return Result::failure("setOutput() of node '" + config_.path + "', port [" + std::string(port) +
-                           "]: the value in XML must be a blackboard reference such as {key}, found '" + *text +
-                           "'");
+                           "]: the value in XML must be a blackboard reference such as {key}, found '" + *text + "'");
   try
   {
     config_.blackboard->set(*key, value);

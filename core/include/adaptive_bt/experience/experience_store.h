@@ -68,7 +68,8 @@ public:
 
   /// Declares a task's task-state bin width and joint names (the order of every effort
   /// vector recorded for it). Idempotent; throws when they differ from what the store holds.
-  virtual void declareTask(const std::string& task, double state_bin_width, const std::vector<std::string>& joint_names) = 0;
+  virtual void declareTask(const std::string& task, double state_bin_width,
+                           const std::vector<std::string>& joint_names) = 0;
   virtual std::vector<std::string> jointNames(const std::string& task) const = 0;
 
   /// Starts a trial and returns its id (ids increase: a later trial has a larger id).
@@ -86,8 +87,7 @@ public:
 
   /// Effort bins of `strategy` overlapping [state_lo, state_hi], ordered by state.
   virtual std::vector<EffortBin> effortProfile(const ExperienceView& view, const std::string& task,
-                                               const std::string& strategy, double state_lo,
-                                               double state_hi) const = 0;
+                                               const std::string& strategy, double state_lo, double state_hi) const = 0;
   virtual StrategyProgress progress(const ExperienceView& view, const std::string& task,
                                     const std::string& strategy) const = 0;
   virtual ExperienceCounts counts() const = 0;

@@ -42,7 +42,8 @@ public:
   SqliteExperienceStore(const SqliteExperienceStore&) = delete;
   SqliteExperienceStore& operator=(const SqliteExperienceStore&) = delete;
 
-  void declareTask(const std::string& task, double state_bin_width, const std::vector<std::string>& joint_names) override;
+  void declareTask(const std::string& task, double state_bin_width,
+                   const std::vector<std::string>& joint_names) override;
   std::vector<std::string> jointNames(const std::string& task) const override;
   int64_t beginTrial(const TrialScope& scope) override;
   int64_t recordAttempt(const AttemptRecord& attempt) override;

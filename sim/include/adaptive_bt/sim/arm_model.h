@@ -87,7 +87,7 @@ public:
   struct IkOptions
   {
     int max_iterations = 300;
-    double damping = 0.05;            ///< λ of the damped least squares
+    double damping = 0.05;  ///< λ of the damped least squares
     double position_tolerance_m = 1e-4;
     double orientation_tolerance_rad = 1e-3;
     double orientation_weight = 0.3;  ///< metres per radian in the error norm

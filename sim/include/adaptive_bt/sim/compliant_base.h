@@ -21,7 +21,7 @@ struct BaseParams
   double angular_compliance_rad_per_nm = 8.0e-4;
   double walk_speed_m_s = 0.3;
   double turn_rate_rad_s = 0.5;
-  Eigen::Vector3d arm_mount_m{ 0.25, 0.0, 0.12 };
+  Eigen::Vector3d arm_mount_m { 0.25, 0.0, 0.12 };
 };
 
 class CompliantBase

@@ -67,7 +67,7 @@ struct BasketSpec
 {
   bool present = false;
   Eigen::Vector3d position_world = Eigen::Vector3d::Zero();
-  Eigen::Vector3d size_m{ 0.3, 0.2, 0.12 };
+  Eigen::Vector3d size_m { 0.3, 0.2, 0.12 };
 
   bool contains(const Eigen::Vector3d& p) const
   {
@@ -95,9 +95,9 @@ struct ItemSpec
 
 struct SensorParams
 {
-  double effort_noise_nm = 0.02;      ///< standard deviation of each effort reading
+  double effort_noise_nm = 0.02;  ///< standard deviation of each effort reading
   double position_noise_rad = 1e-4;
-  double grasp_offset_m = 0.002;      ///< standard deviation of where a grasp lands
+  double grasp_offset_m = 0.002;  ///< standard deviation of where a grasp lands
 };
 
 /// Everything that defines a simulated world; loadScene() reads it from YAML.
@@ -114,11 +114,11 @@ struct SceneConfig
   BasketSpec basket;
   SensorParams sensors;
   std::vector<Fault> faults;
-  double dt_s = 0.002;              ///< the control period (the Z1's 500 Hz)
-  double servo_gain_per_s = 40.0;   ///< position-error gain of the joint servo
+  double dt_s = 0.002;                      ///< the control period (the Z1's 500 Hz)
+  double servo_gain_per_s = 40.0;           ///< position-error gain of the joint servo
   double acceleration_limit_rad_s2 = 15.0;  ///< per joint (an estimate; the SDK gives none)
   double grasp_tolerance_m = 0.015;
-  double jaw_lever_m = 0.055;       ///< gripper torque -> fingertip force
+  double jaw_lever_m = 0.055;  ///< gripper torque -> fingertip force
   uint64_t seed = 1;
 };
 
@@ -238,7 +238,7 @@ private:
   std::vector<EStop> estops_;
   std::vector<GroceryItem> items_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> unit_normal_{ 0.0, 1.0 };
+  std::normal_distribution<double> unit_normal_ { 0.0, 1.0 };
 
   double time_s_ = 0.0;
   uint64_t steps_ = 0;
