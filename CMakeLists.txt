@@ -174,6 +174,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)
   abt_add_unit_test(selector_test test/unit/selector_test.cpp)
   target_link_libraries(selector_test adaptive_bt_adaptive)
+  abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
+  target_link_libraries(lockstep_valve_test adaptive_bt_adaptive adaptive_bt_sim)
   abt_add_unit_test(adaptive_task_test test/unit/adaptive_task_test.cpp)
   target_link_libraries(adaptive_task_test adaptive_bt_adaptive)
 

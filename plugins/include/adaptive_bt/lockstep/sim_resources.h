@@ -1,0 +1,73 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "adaptive_bt/robot_resources.h"
+#include "adaptive_bt/sim/simulator.h"
+
+namespace adaptive_bt::lockstep
+{
+/// The simulator's joint-state sensor as a JointStateSource, for plugins run in lockstep.
+/// latest() converts the simulator's reading once per simulated step (cached by stamp), so a
+/// tick that asks many times pays once; a stale or missing reading keeps its old stamp.
+class SimJointStateSource : public JointStateSource
+{
+public:
+  explicit SimJointStateSource(std::shared_ptr<const sim::Simulator> sim) : sim_(std::move(sim)) {}
+
+  const JointStateReading& latest() const override
+  {
+    const auto& r = sim_->reading();
+    if (r.stamp_s != cached_.stamp_s || cached_.names.size() != r.names.size())
+    {
+      cached_.stamp_s = r.stamp_s;
+      cached_.names = r.names;
+      cached_.position_rad.assign(r.position_rad.data(), r.position_rad.data() + r.position_rad.size());
+      cached_.velocity_rad_s.assign(r.velocity_rad_s.data(), r.velocity_rad_s.data() + r.velocity_rad_s.size());
+      cached_.effort_nm.assign(r.effort_nm.data(), r.effort_nm.data() + r.effort_nm.size());
+    }
+    return cached_;
+  }
+
+private:
+  std::shared_ptr<const sim::Simulator> sim_;
+  mutable JointStateReading cached_;
+};
+
+/// One device of the simulator as a DeviceStateSource: a valve's handle rotation (closing
+/// positive) or an e-stop's stroke and latch, stamped with the simulated time.
+class SimDeviceStateSource : public DeviceStateSource
+{
+public:
+  SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, std::string device)
+    : sim_(std::move(sim)), device_(std::move(device))
+  {
+    for (const auto& v : sim_->config().valves)
+      is_valve_ = is_valve_ || v.params.name == device_;
+    if (!is_valve_)
+      sim_->estop(device_);  // throws, naming the device, when the scene has neither
+  }
+
+  DeviceReading latest() const override
+  {
+    DeviceReading d;
+    d.stamp_s = sim_->now();
+    if (is_valve_)
+      d.rotation_rad = sim_->valve(device_).angle();
+    else
+    {
+      const sim::EStop& e = sim_->estop(device_);
+      d.stroke_m = e.stroke();
+      d.engaged = e.isLatched();
+    }
+    return d;
+  }
+
+private:
+  std::shared_ptr<sim::Simulator> sim_;
+  std::string device_;
+  bool is_valve_ = false;
+};
+
+}  // namespace adaptive_bt::lockstep

@@ -1,0 +1,209 @@
+// The adaptive layer on the simulator in lockstep: the shipped EffortLimitCondition,
+// ValveRotationEstimator and CostMinimizingSelector read the simulated robot, whose efforts
+// come from the valve's torque curve through the arm's statics. Two head-on wrist strategies
+// (fast with a low wrist limit, slow with a higher one) tighten the needle valve: the fast one
+// runs until the seat makes the wrist effort exceed its limit, the slow one finishes.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "adaptive_bt/adaptive_runtime.h"
+#include "adaptive_bt/builtin_plugins.h"
+#include "adaptive_bt/core/clock.h"
+#include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/lockstep/sim_resources.h"
+#include "adaptive_bt/sim/scene.h"
+
+using namespace adaptive_bt;
+using ::testing::ElementsAre;
+
+namespace
+{
+/// Turns the wrist roll (joint6, along the valve stem when grasped head-on) through a bounded
+/// angle in the closing direction at a set speed.
+class WristTwistStrategy : public Strategy
+{
+public:
+  explicit WristTwistStrategy(std::shared_ptr<sim::Simulator> s) : sim_(std::move(s)) {}
+
+  std::string subtreeXml() const override
+  {
+    return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"" + subtreeId() + "\"><" + nodeId("TwistWrist") +
+           "/></BehaviorTree></root>";
+  }
+
+  class TwistNode : public StatefulActionNode
+  {
+  public:
+    TwistNode(const std::string& name, const NodeConfig& config, WristTwistStrategy* owner)
+      : StatefulActionNode(name, config), owner_(owner)
+    {
+    }
+    static PortsList providedPorts() { return {}; }
+
+  protected:
+    NodeStatus onStart() override
+    {
+      sim::Simulator& s = *owner_->sim_;
+      Eigen::VectorXd q = s.q();
+      // Closing is right-handed about the stem axis, which points back at the robot (-x):
+      // joint6 turns negative.
+      q[5] = std::max(s.arm().joints()[5].lower_rad, q[5] - owner_->twist_rad_);
+      const std::string error = s.startTrajectory({ { q, owner_->twist_rad_ / owner_->speed_rad_s_ } });
+      return error.empty() ? NodeStatus::RUNNING : NodeStatus::FAILURE;
+    }
+    NodeStatus onRunning() override
+    {
+      switch (owner_->sim_->executor().state())
+      {
+        case sim::TrajectoryExecutor::State::SUCCEEDED:
+          return NodeStatus::SUCCESS;
+        case sim::TrajectoryExecutor::State::RUNNING:
+          return NodeStatus::RUNNING;
+        default:
+          return NodeStatus::FAILURE;
+      }
+    }
+    void onHalted() override { owner_->sim_->executor().cancel(); }
+
+  private:
+    WristTwistStrategy* owner_;
+  };
+
+protected:
+  void onConfigure(const ParameterMap& params, const ResourceRegistry&) override
+  {
+    speed_rad_s_ = params.require<double>("speed_rad_s");
+    twist_rad_ = params.require<double>("twist_rad");
+  }
+  void onRegisterNodes(NodeFactory& factory) override
+  {
+    WristTwistStrategy* self = this;
+    factory.registerBuilder(makeManifest<TwistNode>(nodeId("TwistWrist")),
+                            [self](const std::string& n, const NodeConfig& c) { return std::make_unique<TwistNode>(n, c, self); });
+  }
+
+private:
+  std::shared_ptr<sim::Simulator> sim_;
+  double speed_rad_s_ = 0.5;
+  double twist_rad_ = 0.5;
+};
+
+/// The scene check of the paper's protocol: the valve reached its seating torque.
+class SimValveTightCondition : public Condition
+{
+public:
+  explicit SimValveTightCondition(std::shared_ptr<sim::Simulator> s) : sim_(std::move(s)) {}
+  ConditionKind kind() const override { return ConditionKind::TASK; }
+
+protected:
+  void onConfigure(const ParameterMap&, const ResourceRegistry&) override {}
+  ConditionResult onCheck(const ConditionContext&) override
+  {
+    const bool tight = sim_->valve("needle_valve").isTight();
+    return { tight, tight ? "the valve reached its seating torque" : "" };
+  }
+
+private:
+  std::shared_ptr<sim::Simulator> sim_;
+};
+
+/// Clock of the tree = simulated time.
+class SimClock : public Clock
+{
+public:
+  explicit SimClock(std::shared_ptr<const sim::Simulator> s) : sim_(std::move(s)) {}
+  Duration now() const override
+  {
+    return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(sim_->now()));
+  }
+
+private:
+  std::shared_ptr<const sim::Simulator> sim_;
+};
+
+}  // namespace
+
+TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
+{
+  sim::SceneConfig scene = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
+  scene.valves[0].rotation_from_closed_rad = 1.2;
+  scene.sensors.grasp_offset_m = 0.0;
+  auto sim = std::make_shared<sim::Simulator>(scene);
+
+  // Grasp the hub head-on (the setup of every attempt would do this; here once).
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = sim->armBaseWorld().inverse() * sim->valveSpec("needle_valve").hub_world;
+  const auto ik = sim->arm().inverseKinematics(target, sim->q());
+  ASSERT_TRUE(ik.converged);
+  ASSERT_EQ(sim->startTrajectory({ { ik.q, 3.0 } }), "");
+  sim->stepFor(3.2);
+  sim->commandGripper(true, 10.0);
+  sim->stepFor(0.8);
+  ASSERT_EQ(sim->graspKind(), sim::Simulator::GraspKind::VALVE_HEAD_ON);
+
+  auto resources = std::make_shared<ResourceRegistry>();
+  resources->add<JointStateSource>(std::make_shared<lockstep::SimJointStateSource>(sim));
+  resources->add<DeviceStateSource>(std::make_shared<lockstep::SimDeviceStateSource>(sim, "needle_valve"));
+  auto catalog = std::make_shared<PluginCatalog>();
+  addBuiltinPlugins(*catalog);
+  catalog->addFactory<Strategy>("test/WristTwistStrategy", [sim] { return std::make_shared<WristTwistStrategy>(sim); });
+  catalog->addFactory<Condition>("test/SimValveTight", [sim] { return std::make_shared<SimValveTightCondition>(sim); });
+  auto store = std::make_shared<SqliteExperienceStore>(":memory:");
+  AdaptiveRuntime runtime(resources, catalog, store);
+  RuntimeOptions options;
+  options.include_earlier_trials = false;
+  runtime.setOptions(options);
+  NodeFactory factory;
+  runtime.install(factory);
+  factory.setClock(std::make_shared<SimClock>(sim));
+
+  // Wrist effort while turning: packing 0.15 + joint6 damping (1 N·m·s/rad) x speed + joint
+  // friction 1 N·m: 1.75 N·m at 0.6 rad/s (about 2.05 N·m while the servo catches up after
+  // starting from rest, with stiction), 1.3 N·m at 0.15 rad/s. The fast strategy's 2.3 N·m
+  // limit leaves room for running, not for the seat (2 N·m more at closed).
+  const std::string xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+    <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
+      <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
+      <Estimator name="rotation" type="adaptive_bt/ValveRotationEstimator" mode="tighten" default_rotation_rad="12.6"/>
+      <Strategy name="fast" type="test/WristTwistStrategy" speed_rad_s="0.6" twist_rad="0.5"
+                joints="joint6" effort_limits_nm="2.3" nominal_attempt_duration_s="1.0"
+                nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
+      <Strategy name="strong" type="test/WristTwistStrategy" speed_rad_s="0.15" twist_rad="0.5"
+                joints="joint6" effort_limits_nm="4.0" nominal_attempt_duration_s="3.5"
+                nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
+      <TaskCondition name="valve_tight" type="test/SimValveTight"/>
+      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.05"/>
+    </AdaptiveTask></BehaviorTree></root>)";
+  Tree tree = factory.createTreeFromText(xml);
+  NodeStatus status = NodeStatus::RUNNING;
+  for (int i = 0; i < 20000 && status == NodeStatus::RUNNING; ++i)
+  {
+    sim->step();
+    status = tree.tickOnce();
+  }
+  const TaskReport& r = *runtime.report("tighten");
+  std::string story;
+  for (const auto& a : r.attempts)
+    story += a.record.strategy + ": " + toStr(a.record.outcome) + " " + a.record.reason + "\n";
+  ASSERT_EQ(status, NodeStatus::SUCCESS) << story;
+  std::vector<std::string> tried;
+  for (const auto& a : r.attempts)
+    tried.push_back(a.record.strategy);
+  EXPECT_THAT(tried, ElementsAre("fast", "fast", "strong"));
+  EXPECT_EQ(r.attempts[0].record.outcome, AttemptOutcome::STRATEGY_FINISHED);
+  EXPECT_EQ(r.attempts[1].record.ended_by, "effort_limit");
+  EXPECT_THAT(r.attempts[1].record.reason, ::testing::HasSubstr("joint6 effort"));
+  EXPECT_EQ(r.attempts[2].record.outcome, AttemptOutcome::TASK_COMPLETE);
+  EXPECT_EQ(r.counted_attempts, 1);
+  EXPECT_TRUE(sim->valve("needle_valve").isTight());
+  EXPECT_EQ(sim->damageEvents(), 0);
+  EXPECT_LT(r.max_effort_ratio, 1.2);
+  // The switch happened in the seat: between its start (0.52 rad before closed) and closed.
+  const double at_switch = sim->valve("needle_valve").closedAngle() - 1.2 + (r.attempts[0].record.start_state -
+                                                                              r.attempts[1].record.end_state);
+  EXPECT_GT(sim->valve("needle_valve").closedAngle() - at_switch, 0.0);
+  EXPECT_LT(sim->valve("needle_valve").closedAngle() - at_switch, 0.52);
+  // Recorded with the offset that makes tight read 0 (the appendix's shift).
+  EXPECT_EQ(store->counts().attempts, 3u);
+}
