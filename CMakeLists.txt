@@ -88,7 +88,9 @@ add_library(adaptive_bt_adaptive
   plugins/src/estimators/button_state_estimator.cpp
   plugins/src/estimators/object_weight_estimator.cpp
   plugins/src/estimators/valve_rotation_estimator.cpp
-  conditions/src/effort_limit_condition.cpp)
+  conditions/src/effort_limit_condition.cpp
+  conditions/src/effort_signature_condition.cpp
+  strategies/src/joint_twist_strategy.cpp)
 target_include_directories(adaptive_bt_adaptive PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/conditions/include>
@@ -118,13 +120,17 @@ else()
   target_link_libraries(bt_run adaptive_bt_adaptive)
 endif()
 
+add_executable(sim_demo tools/sim_demo.cpp)
+target_link_libraries(sim_demo adaptive_bt_adaptive adaptive_bt_sim)
+target_compile_definitions(sim_demo PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(experience tools/experience.cpp)
 target_link_libraries(experience adaptive_bt_experience SQLite::SQLite3)
 
 # build/bin/<tool>: runnable without sourcing anything. The wrapper puts this package's
 # source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
 # (plugin libraries), ahead of whatever the caller already has.
-set(ABT_TOOLS bt_run experience)
+set(ABT_TOOLS bt_run experience sim_demo)
 foreach(tool ${ABT_TOOLS})
   set(ABT_TOOL_NAME ${tool})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_wrapper.sh.in ${CMAKE_BINARY_DIR}/bin/${tool} @ONLY
@@ -269,7 +275,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-  install(TARGETS bt_run experience RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS bt_run experience sim_demo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ sim/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

@@ -102,11 +102,12 @@ fuzz: $(SETUP_STAMP)
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/script.dict $(FUZZ_DIR)/corpus/script test/fuzz/script_parser_corpus
 
 run: build
-	@echo "== adaptive_bt demo: the tasks are not wired to the simulator yet (next milestone), so this runs example trees with bt_run =="
-	@echo "-- a condition monitor with scripted leaves (trace: tick, status, leaf events)"
-	$(BUILD_DIR)/bin/bt_run --trace trees/examples/monitored_task.xml
-	@echo "-- an adaptive task with stand-in strategies (its events on stderr, as JSON lines)"
-	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml
+	@echo "== adaptive_bt demo, in lockstep simulation: the Z1 grasps the needle valve head-on and an adaptive"
+	@echo "== task tightens it from an unknown tightness with two wrist strategies (trees/tasks/needle_valve_tighten_wrist.xml)."
+	@echo "== The paper's full task set arrives with the next milestones; docs/sim.md says what is simulated."
+	$(BUILD_DIR)/bin/sim_demo
+	@echo "== the same engine without a robot: an adaptive task with scripted stand-in strategies"
+	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml 2>/dev/null
 
 format:
 	find core plugins conditions strategies sim nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i

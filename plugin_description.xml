@@ -22,6 +22,12 @@
   <class name="adaptive_bt/EffortLimitCondition" type="adaptive_bt::conditions::EffortLimitCondition" base_class_type="adaptive_bt::Condition">
     <description>Fails when a joint effort exceeds the running strategy's safe limit or the joint state is stale.</description>
   </class>
+  <class name="adaptive_bt/EffortSignatureCondition" type="adaptive_bt::conditions::EffortSignatureCondition" base_class_type="adaptive_bt::Condition">
+    <description>Task condition: a joint effort held at or above a threshold (e.g. a tightened valve).</description>
+  </class>
+  <class name="adaptive_bt/JointTwistStrategy" type="adaptive_bt::strategies::JointTwistStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>Twists a grasped device by turning one arm joint through a bounded angle at a set speed.</description>
+  </class>
   <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
     <description>A strategy whose subtree is a BehaviorTree of the document, built from registered node types.</description>
   </class>

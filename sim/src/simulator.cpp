@@ -175,9 +175,13 @@ double Simulator::endEffectorDeviationM() const
 
 double Simulator::twistAbout(const Eigen::Quaterniond& now, const Eigen::Vector3d& axis) const
 {
-  // Swing-twist decomposition: the rotation since the grasp about `axis`.
+  // Swing-twist decomposition: the rotation since the grasp about `axis`. A quaternion and
+  // its negation are the same rotation, so the raw angle is only known modulo 2π: unwrap it
+  // to the value closest to the last committed twist (a multi-turn twist stays continuous).
   const Eigen::Quaterniond rel = now * grasp_.tool_orientation_at_grasp.conjugate();
-  return 2.0 * std::atan2(rel.vec().dot(axis), rel.w());
+  double raw = 2.0 * std::atan2(rel.vec().dot(axis), rel.w());
+  raw = std::atan2(std::sin(raw), std::cos(raw));
+  return raw + 2.0 * M_PI * std::round((grasp_.last_twist - raw) / (2.0 * M_PI));
 }
 
 void Simulator::tryGrasp()
@@ -388,7 +392,10 @@ void Simulator::step()
     tool_velocity_world_ = v_tool_next;
     tool_position_world_ = p_tool;
     if (grasp_.kind == GraspKind::VALVE_HEAD_ON || grasp_.kind == GraspKind::VALVE_SIDE)
+    {
       valves_[grasp_.index].moveTo(valve_next, valve_omega);
+      grasp_.last_twist = valve_next - grasp_.device_angle_at_grasp;
+    }
     for (size_t i = 0; i < estops_.size(); ++i)
     {
       const bool was = estops_[i].isLatched();
@@ -400,6 +407,7 @@ void Simulator::step()
     {
       const bool was = estops_[grasp_.index].isLatched();
       estops_[grasp_.index].twistTo(estop_twist);
+      grasp_.last_twist = estop_twist - grasp_.device_angle_at_grasp;
       if (was && !estops_[grasp_.index].isLatched())
         log("release", estops_[grasp_.index].params().name + " released");
     }

@@ -54,5 +54,13 @@ expect usage 2 'unknown command' -- "$BIN/experience" frobnicate "$TMP/x.db"
 expect usage_export 2 'wrong arguments' -- "$BIN/experience" export "$TMP/x.db"
 expect bad_store 2 'bt_run: .*cannot' -- "$BIN/bt_run" --experience "$TMP/garbage.db" "$EXAMPLE"
 
+# The lockstep demo on the simulator (make run).
+expect sim_demo 0 '^-- SUCCESS in .*attempts: fast, .*strong; counted 1; .*damage events 0; .*\(tight\)' -- "$BIN/sim_demo" --quiet
+expect sim_demo_events 0 'condition_fired by effort_limit \(joint6 effort' -- "$BIN/sim_demo"
+expect sim_demo_record 0 '^-- SUCCESS' -- "$BIN/sim_demo" --quiet --trials 2 --experience "$TMP/sim.db"
+expect sim_demo_check 0 '^attempts [1-9][0-9]* samples [1-9][0-9]*$' -- "$BIN/experience" check "$TMP/sim.db"
+expect sim_demo_bad_arg 2 "unknown argument '--frobnicate'" -- "$BIN/sim_demo" --frobnicate
+expect sim_demo_no_valve 2 'needs a scene with a valve' -- "$BIN/sim_demo" --scene "$SRC/config/scenes/estop.yaml"
+
 echo "adaptive_cli_test: $passes passed, $failures failed"
 [ "$failures" = 0 ]

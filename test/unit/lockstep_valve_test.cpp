@@ -1,8 +1,9 @@
-// The adaptive layer on the simulator in lockstep: the shipped EffortLimitCondition,
+// The adaptive layer on the simulator in lockstep, with shipped plugins only: two
+// JointTwistStrategy instances turn the wrist roll of a head-on grasp (fast with a low wrist
+// limit, slow with a higher one); EffortLimitCondition, an EffortSignatureCondition ("tight"),
 // ValveRotationEstimator and CostMinimizingSelector read the simulated robot, whose efforts
-// come from the valve's torque curve through the arm's statics. Two head-on wrist strategies
-// (fast with a low wrist limit, slow with a higher one) tighten the needle valve: the fast one
-// runs until the seat makes the wrist effort exceed its limit, the slow one finishes.
+// come from the valve's torque curve through the arm's statics. The fast one runs until the
+// seat makes the wrist effort exceed its limit; the slow one finishes.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -19,95 +20,6 @@ using ::testing::ElementsAre;
 
 namespace
 {
-/// Turns the wrist roll (joint6, along the valve stem when grasped head-on) through a bounded
-/// angle in the closing direction at a set speed.
-class WristTwistStrategy : public Strategy
-{
-public:
-  explicit WristTwistStrategy(std::shared_ptr<sim::Simulator> s) : sim_(std::move(s)) {}
-
-  std::string subtreeXml() const override
-  {
-    return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"" + subtreeId() + "\"><" + nodeId("TwistWrist") +
-           "/></BehaviorTree></root>";
-  }
-
-  class TwistNode : public StatefulActionNode
-  {
-  public:
-    TwistNode(const std::string& name, const NodeConfig& config, WristTwistStrategy* owner)
-      : StatefulActionNode(name, config), owner_(owner)
-    {
-    }
-    static PortsList providedPorts() { return {}; }
-
-  protected:
-    NodeStatus onStart() override
-    {
-      sim::Simulator& s = *owner_->sim_;
-      Eigen::VectorXd q = s.q();
-      // Closing is right-handed about the stem axis, which points back at the robot (-x):
-      // joint6 turns negative.
-      q[5] = std::max(s.arm().joints()[5].lower_rad, q[5] - owner_->twist_rad_);
-      const std::string error = s.startTrajectory({ { q, owner_->twist_rad_ / owner_->speed_rad_s_ } });
-      return error.empty() ? NodeStatus::RUNNING : NodeStatus::FAILURE;
-    }
-    NodeStatus onRunning() override
-    {
-      switch (owner_->sim_->executor().state())
-      {
-        case sim::TrajectoryExecutor::State::SUCCEEDED:
-          return NodeStatus::SUCCESS;
-        case sim::TrajectoryExecutor::State::RUNNING:
-          return NodeStatus::RUNNING;
-        default:
-          return NodeStatus::FAILURE;
-      }
-    }
-    void onHalted() override { owner_->sim_->executor().cancel(); }
-
-  private:
-    WristTwistStrategy* owner_;
-  };
-
-protected:
-  void onConfigure(const ParameterMap& params, const ResourceRegistry&) override
-  {
-    speed_rad_s_ = params.require<double>("speed_rad_s");
-    twist_rad_ = params.require<double>("twist_rad");
-  }
-  void onRegisterNodes(NodeFactory& factory) override
-  {
-    WristTwistStrategy* self = this;
-    factory.registerBuilder(makeManifest<TwistNode>(nodeId("TwistWrist")),
-                            [self](const std::string& n, const NodeConfig& c) { return std::make_unique<TwistNode>(n, c, self); });
-  }
-
-private:
-  std::shared_ptr<sim::Simulator> sim_;
-  double speed_rad_s_ = 0.5;
-  double twist_rad_ = 0.5;
-};
-
-/// The scene check of the paper's protocol: the valve reached its seating torque.
-class SimValveTightCondition : public Condition
-{
-public:
-  explicit SimValveTightCondition(std::shared_ptr<sim::Simulator> s) : sim_(std::move(s)) {}
-  ConditionKind kind() const override { return ConditionKind::TASK; }
-
-protected:
-  void onConfigure(const ParameterMap&, const ResourceRegistry&) override {}
-  ConditionResult onCheck(const ConditionContext&) override
-  {
-    const bool tight = sim_->valve("needle_valve").isTight();
-    return { tight, tight ? "the valve reached its seating torque" : "" };
-  }
-
-private:
-  std::shared_ptr<sim::Simulator> sim_;
-};
-
 /// Clock of the tree = simulated time.
 class SimClock : public Clock
 {
@@ -145,10 +57,10 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   auto resources = std::make_shared<ResourceRegistry>();
   resources->add<JointStateSource>(std::make_shared<lockstep::SimJointStateSource>(sim));
   resources->add<DeviceStateSource>(std::make_shared<lockstep::SimDeviceStateSource>(sim, "needle_valve"));
+  resources->add<ArmMotion>(std::make_shared<lockstep::SimArmMotion>(sim));
+  resources->add<GripperControl>(std::make_shared<lockstep::SimGripper>(sim));
   auto catalog = std::make_shared<PluginCatalog>();
   addBuiltinPlugins(*catalog);
-  catalog->addFactory<Strategy>("test/WristTwistStrategy", [sim] { return std::make_shared<WristTwistStrategy>(sim); });
-  catalog->addFactory<Condition>("test/SimValveTight", [sim] { return std::make_shared<SimValveTightCondition>(sim); });
   auto store = std::make_shared<SqliteExperienceStore>(":memory:");
   AdaptiveRuntime runtime(resources, catalog, store);
   RuntimeOptions options;
@@ -162,20 +74,7 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   // friction 1 N·m: 1.75 N·m at 0.6 rad/s (about 2.05 N·m while the servo catches up after
   // starting from rest, with stiction), 1.3 N·m at 0.15 rad/s. The fast strategy's 2.3 N·m
   // limit leaves room for running, not for the seat (2 N·m more at closed).
-  const std::string xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
-    <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
-      <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
-      <Estimator name="rotation" type="adaptive_bt/ValveRotationEstimator" mode="tighten" default_rotation_rad="12.6"/>
-      <Strategy name="fast" type="test/WristTwistStrategy" speed_rad_s="0.6" twist_rad="0.5"
-                joints="joint6" effort_limits_nm="2.3" nominal_attempt_duration_s="1.0"
-                nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
-      <Strategy name="strong" type="test/WristTwistStrategy" speed_rad_s="0.15" twist_rad="0.5"
-                joints="joint6" effort_limits_nm="4.0" nominal_attempt_duration_s="3.5"
-                nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
-      <TaskCondition name="valve_tight" type="test/SimValveTight"/>
-      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.05"/>
-    </AdaptiveTask></BehaviorTree></root>)";
-  Tree tree = factory.createTreeFromText(xml);
+  Tree tree = factory.createTreeFromFile(std::string(ABT_SOURCE_DIR) + "/trees/tasks/needle_valve_tighten_wrist.xml");
   NodeStatus status = NodeStatus::RUNNING;
   for (int i = 0; i < 20000 && status == NodeStatus::RUNNING; ++i)
   {
@@ -200,8 +99,8 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   EXPECT_EQ(sim->damageEvents(), 0);
   EXPECT_LT(r.max_effort_ratio, 1.2);
   // The switch happened in the seat: between its start (0.52 rad before closed) and closed.
-  const double at_switch = sim->valve("needle_valve").closedAngle() - 1.2 + (r.attempts[0].record.start_state -
-                                                                              r.attempts[1].record.end_state);
+  const double at_switch = sim->valve("needle_valve").closedAngle() - 1.2 +
+                           (r.attempts[0].record.start_state - r.attempts[1].record.end_state);
   EXPECT_GT(sim->valve("needle_valve").closedAngle() - at_switch, 0.0);
   EXPECT_LT(sim->valve("needle_valve").closedAngle() - at_switch, 0.52);
   // Recorded with the offset that makes tight read 0 (the appendix's shift).

@@ -7,7 +7,8 @@ namespace adaptive_bt
 /// Adds the plugins shipped with adaptive_bt to `catalog` (the same classes pluginlib finds
 /// through plugin_description.xml): CostMinimizingSelector, FixedOrderSelector,
 /// ValveRotationEstimator, ButtonStateEstimator, ObjectWeightEstimator, EffortLimitCondition,
-/// SubtreeStrategy — each as `adaptive_bt/<ClassName>`.
+/// EffortSignatureCondition, SubtreeStrategy, JointTwistStrategy — each as
+/// `adaptive_bt/<ClassName>`.
 void addBuiltinPlugins(PluginCatalog& catalog);
 
 }  // namespace adaptive_bt

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace adaptive_bt
@@ -46,6 +47,54 @@ class DeviceStateSource
 public:
   virtual ~DeviceStateSource() = default;
   virtual DeviceReading latest() const = 0;
+};
+
+/// State of an asynchronous arm motion.
+struct MotionStatus
+{
+  enum class State
+  {
+    IDLE,
+    RUNNING,
+    SUCCEEDED,
+    FAILED,  ///< the arm stopped it (overload, lost heartbeat...); see `message`
+    CANCELED,
+  };
+  State state = State::IDLE;
+  double progress = 0.0;  ///< 0..1
+  std::string message;
+};
+
+/// Joint-space arm motion: start, poll, cancel (never blocks). In lockstep it drives the
+/// simulator's trajectory executor; under ROS, the arm action of the hardware nodelet.
+/// Threading: tick thread.
+class ArmMotion
+{
+public:
+  virtual ~ArmMotion() = default;
+  virtual const std::vector<std::string>& jointNames() const = 0;
+  virtual std::vector<double> currentPositions() const = 0;
+  /// Position limits of joint `index` (rad).
+  virtual std::pair<double, double> jointLimits(size_t index) const = 0;
+  /// Starts moving through `positions` (one vector per waypoint, in jointNames() order) at
+  /// `times_from_start_s`; "" when accepted, else why not.
+  virtual std::string start(const std::vector<std::vector<double>>& positions,
+                            const std::vector<double>& times_from_start_s) = 0;
+  virtual MotionStatus status() const = 0;
+  /// Stops the arm where it is.
+  virtual void cancel() = 0;
+};
+
+/// The gripper: close (grasping what is between the jaws) or open, with a torque limit.
+/// Threading: tick thread; never blocks.
+class GripperControl
+{
+public:
+  virtual ~GripperControl() = default;
+  virtual void command(bool close, double max_effort_nm) = 0;
+  virtual bool isGrasping() const = 0;
+  /// Jaw joint angle (rad; more negative = more open).
+  virtual double position() const = 0;
 };
 
 /// Named joint-effort snapshots that strategies take at defined moments ("pre_lift",

@@ -41,7 +41,7 @@ class SimDeviceStateSource : public DeviceStateSource
 {
 public:
   SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, std::string device)
-    : sim_(std::move(sim)), device_(std::move(device))
+      : sim_(std::move(sim)), device_(std::move(device))
   {
     for (const auto& v : sim_->config().valves)
       is_valve_ = is_valve_ || v.params.name == device_;
@@ -68,6 +68,81 @@ private:
   std::shared_ptr<sim::Simulator> sim_;
   std::string device_;
   bool is_valve_ = false;
+};
+
+/// The simulator's trajectory executor as ArmMotion.
+class SimArmMotion : public ArmMotion
+{
+public:
+  explicit SimArmMotion(std::shared_ptr<sim::Simulator> sim) : sim_(std::move(sim))
+  {
+    for (const auto& j : sim_->arm().joints())
+      names_.push_back(j.name);
+  }
+  const std::vector<std::string>& jointNames() const override { return names_; }
+  std::vector<double> currentPositions() const override
+  {
+    return std::vector<double>(sim_->q().data(), sim_->q().data() + sim_->q().size());
+  }
+  std::pair<double, double> jointLimits(size_t index) const override
+  {
+    const auto& j = sim_->arm().joints().at(index);
+    return { j.lower_rad, j.upper_rad };
+  }
+  std::string start(const std::vector<std::vector<double>>& positions, const std::vector<double>& times) override
+  {
+    if (positions.size() != times.size())
+      return "positions and times differ in length";
+    std::vector<sim::TrajectoryPoint> points;
+    for (size_t k = 0; k < positions.size(); ++k)
+      points.push_back(
+          { Eigen::Map<const Eigen::VectorXd>(positions[k].data(), Eigen::Index(positions[k].size())), times[k] });
+    return sim_->startTrajectory(points);
+  }
+  MotionStatus status() const override
+  {
+    MotionStatus s;
+    auto& ex = sim_->executor();
+    switch (ex.state())
+    {
+      case sim::TrajectoryExecutor::State::IDLE:
+        s.state = MotionStatus::State::IDLE;
+        break;
+      case sim::TrajectoryExecutor::State::RUNNING:
+        s.state = MotionStatus::State::RUNNING;
+        break;
+      case sim::TrajectoryExecutor::State::SUCCEEDED:
+        s.state = MotionStatus::State::SUCCEEDED;
+        break;
+      case sim::TrajectoryExecutor::State::ABORTED:
+        s.state = MotionStatus::State::FAILED;
+        break;
+      case sim::TrajectoryExecutor::State::CANCELED:
+        s.state = MotionStatus::State::CANCELED;
+        break;
+    }
+    s.progress = ex.progress(sim_->now());
+    s.message = ex.abortReason();
+    return s;
+  }
+  void cancel() override { sim_->executor().cancel(); }
+
+private:
+  std::shared_ptr<sim::Simulator> sim_;
+  std::vector<std::string> names_;
+};
+
+/// The simulator's gripper as GripperControl.
+class SimGripper : public GripperControl
+{
+public:
+  explicit SimGripper(std::shared_ptr<sim::Simulator> sim) : sim_(std::move(sim)) {}
+  void command(bool close, double max_effort_nm) override { sim_->commandGripper(close, max_effort_nm); }
+  bool isGrasping() const override { return sim_->graspKind() != sim::Simulator::GraspKind::NONE; }
+  double position() const override { return sim_->gripperAngle(); }
+
+private:
+  std::shared_ptr<sim::Simulator> sim_;
 };
 
 }  // namespace adaptive_bt::lockstep

@@ -222,6 +222,7 @@ private:
     size_t index = 0;
     Eigen::Quaterniond tool_orientation_at_grasp;
     double device_angle_at_grasp = 0.0;
+    double last_twist = 0.0;  ///< committed twist since the grasp, for unwrapping
     double lever_m = 0.0;
   };
 

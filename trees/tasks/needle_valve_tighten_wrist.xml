@@ -1,0 +1,30 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <!-- Tighten the needle valve from an unknown tightness with two head-on wrist strategies:
+       "fast" turns quickly but its wrist limit leaves no room for the seat; "strong" turns
+       slowly with a higher limit. The selector starts fast (nominally quicker) and switches
+       when the recorded wrist effort shows fast is no longer safe near the current state.
+       "Tight" is an effort signature during the strong strategy, as in the paper (found
+       empirically: 3.25 N·m on joint6 at 0.15 rad/s is the seat at about 95 % of its
+       seating torque plus the arm's own friction and damping).
+       When the wrist runs out of range the strategy regrasps (opens, winds back at
+       0.6 rad/s, which its effort limit allows, closes), as the paper's robot does.
+       Needs the lockstep resources (JointStateSource, DeviceStateSource, ArmMotion,
+       GripperControl):
+         build/bin/sim_demo -->
+  <BehaviorTree ID="Main">
+    <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
+      <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
+      <Estimator name="rotation" type="adaptive_bt/ValveRotationEstimator" mode="tighten"
+                 default_rotation_rad="12.6"/>
+      <Strategy name="fast" type="adaptive_bt/JointTwistStrategy" joint="joint6" direction="-1"
+                speed_rad_s="0.6" twist_rad="0.5" joints="joint6" effort_limits_nm="2.3"
+                nominal_attempt_duration_s="1.0" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
+      <Strategy name="strong" type="adaptive_bt/JointTwistStrategy" joint="joint6" direction="-1"
+                speed_rad_s="0.15" wind_speed_rad_s="0.6" twist_rad="0.5" joints="joint6" effort_limits_nm="4.0"
+                nominal_attempt_duration_s="3.5" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
+      <TaskCondition name="valve_tight" type="adaptive_bt/EffortSignatureCondition" joint="joint6"
+                     threshold_nm="3.25" samples="5" strategies="strong"/>
+      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.05"/>
+    </AdaptiveTask>
+  </BehaviorTree>
+</root>
