@@ -33,19 +33,6 @@ const char* const kUsage =
     "Runs an adaptive task on the simulated Z1 in lockstep (default: tightening the needle valve\n"
     "with two head-on wrist strategies, trees/tasks/needle_valve_tighten_wrist.xml).\n";
 
-class SimClock : public Clock
-{
-public:
-  explicit SimClock(std::shared_ptr<const sim::Simulator> s) : sim_(std::move(s)) {}
-  Duration now() const override
-  {
-    return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(sim_->now()));
-  }
-
-private:
-  std::shared_ptr<const sim::Simulator> sim_;
-};
-
 std::string describe(const RuntimeEvent& e)
 {
   char t[32];
@@ -212,7 +199,7 @@ int main(int argc, char** argv)
         });
     NodeFactory factory;
     runtime.install(factory);
-    factory.setClock(std::make_shared<SimClock>(sim));
+    factory.setClock(std::make_shared<lockstep::SimClock>(sim));
     Tree tree;
     try
     {

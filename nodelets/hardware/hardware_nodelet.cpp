@@ -279,7 +279,7 @@ private:
             traj_done = active_trajectory_;
             traj_succeeded = true;
           }
-          else if (st.state == TrajectoryStatus::State::ABORTED || st.state == TrajectoryStatus::State::CANCELED)
+          else if (st.state == TrajectoryStatus::State::FAILED || st.state == TrajectoryStatus::State::CANCELED)
           {
             traj_result.error_code = traj_result.OVERLOAD;
             traj_result.error_string = st.message.empty() ? "stopped by the hardware" : st.message;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "adaptive_bt/lockstep/sim_resources.h"
 #include "adaptive_bt/sim/scene.h"
 
 namespace adaptive_bt::nodelets
@@ -90,24 +91,7 @@ TrajectoryStatus SimHardware::trajectoryStatus() const
 {
   auto& ex = sim_->executor();
   TrajectoryStatus s;
-  switch (ex.state())
-  {
-    case sim::TrajectoryExecutor::State::IDLE:
-      s.state = TrajectoryStatus::State::IDLE;
-      break;
-    case sim::TrajectoryExecutor::State::RUNNING:
-      s.state = TrajectoryStatus::State::RUNNING;
-      break;
-    case sim::TrajectoryExecutor::State::SUCCEEDED:
-      s.state = TrajectoryStatus::State::SUCCEEDED;
-      break;
-    case sim::TrajectoryExecutor::State::ABORTED:
-      s.state = TrajectoryStatus::State::ABORTED;
-      break;
-    case sim::TrajectoryExecutor::State::CANCELED:
-      s.state = TrajectoryStatus::State::CANCELED;
-      break;
-  }
+  s.state = lockstep::toMotionState(ex.state());
   s.progress = ex.progress(sim_->now());
   s.peak_effort_nm.assign(ex.peak_effort_nm.data(), ex.peak_effort_nm.data() + ex.peak_effort_nm.size());
   s.message = ex.abortReason();

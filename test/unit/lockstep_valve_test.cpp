@@ -18,23 +18,6 @@
 using namespace adaptive_bt;
 using ::testing::ElementsAre;
 
-namespace
-{
-/// Clock of the tree = simulated time.
-class SimClock : public Clock
-{
-public:
-  explicit SimClock(std::shared_ptr<const sim::Simulator> s) : sim_(std::move(s)) {}
-  Duration now() const override
-  {
-    return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(sim_->now()));
-  }
-
-private:
-  std::shared_ptr<const sim::Simulator> sim_;
-};
-
-}  // namespace
 
 TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
 {
@@ -68,7 +51,7 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   runtime.setOptions(options);
   NodeFactory factory;
   runtime.install(factory);
-  factory.setClock(std::make_shared<SimClock>(sim));
+  factory.setClock(std::make_shared<lockstep::SimClock>(sim));
 
   // Wrist effort while turning: packing 0.15 + joint6 damping (1 N·m·s/rad) x speed + joint
   // friction 1 N·m: 1.75 N·m at 0.6 rad/s (about 2.05 N·m while the servo catches up after

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "adaptive_bt/plugin_base.h"
+#include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt
 {
@@ -22,14 +23,7 @@ struct HardwareState
 
 struct TrajectoryStatus
 {
-  enum class State
-  {
-    IDLE,
-    RUNNING,
-    SUCCEEDED,
-    ABORTED,
-    CANCELED
-  };
+  using State = MotionStatus::State;
   State state = State::IDLE;
   double progress = 0.0;
   std::vector<double> peak_effort_nm;

@@ -1,13 +1,47 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
+#include "adaptive_bt/core/clock.h"
 #include "adaptive_bt/robot_resources.h"
 #include "adaptive_bt/sim/simulator.h"
 
 namespace adaptive_bt::lockstep
 {
+/// The tree's clock in lockstep: simulated time.
+class SimClock : public Clock
+{
+public:
+  explicit SimClock(std::shared_ptr<const sim::Simulator> sim) : sim_(std::move(sim)) {}
+  Duration now() const override
+  {
+    return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(sim_->now()));
+  }
+
+private:
+  std::shared_ptr<const sim::Simulator> sim_;
+};
+
+/// The simulator's trajectory executor state as a MotionStatus state.
+inline MotionStatus::State toMotionState(sim::TrajectoryExecutor::State state)
+{
+  switch (state)
+  {
+    case sim::TrajectoryExecutor::State::RUNNING:
+      return MotionStatus::State::RUNNING;
+    case sim::TrajectoryExecutor::State::SUCCEEDED:
+      return MotionStatus::State::SUCCEEDED;
+    case sim::TrajectoryExecutor::State::ABORTED:
+      return MotionStatus::State::FAILED;
+    case sim::TrajectoryExecutor::State::CANCELED:
+      return MotionStatus::State::CANCELED;
+    case sim::TrajectoryExecutor::State::IDLE:
+      break;
+  }
+  return MotionStatus::State::IDLE;
+}
 /// The simulator's joint-state sensor as a JointStateSource, for plugins run in lockstep.
 /// latest() converts the simulator's reading once per simulated step (cached by stamp), so a
 /// tick that asks many times pays once; a stale or missing reading keeps its old stamp.
@@ -103,24 +137,7 @@ public:
   {
     MotionStatus s;
     auto& ex = sim_->executor();
-    switch (ex.state())
-    {
-      case sim::TrajectoryExecutor::State::IDLE:
-        s.state = MotionStatus::State::IDLE;
-        break;
-      case sim::TrajectoryExecutor::State::RUNNING:
-        s.state = MotionStatus::State::RUNNING;
-        break;
-      case sim::TrajectoryExecutor::State::SUCCEEDED:
-        s.state = MotionStatus::State::SUCCEEDED;
-        break;
-      case sim::TrajectoryExecutor::State::ABORTED:
-        s.state = MotionStatus::State::FAILED;
-        break;
-      case sim::TrajectoryExecutor::State::CANCELED:
-        s.state = MotionStatus::State::CANCELED;
-        break;
-    }
+    s.state = toMotionState(ex.state());
     s.progress = ex.progress(sim_->now());
     s.message = ex.abortReason();
     return s;
