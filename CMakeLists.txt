@@ -170,6 +170,7 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(random_tree_test test/unit/random_tree_test.cpp)
   abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)
   target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
+  target_link_libraries(fuzz_corpus_test adaptive_bt_adaptive)
 
   # The simulator (ROS-free).
   abt_add_unit_test(sim_test test/unit/sim_test.cpp)
@@ -259,6 +260,11 @@ endif()
 
 #--------------------------------------------------------------------------------------- fuzz
 if(ADAPTIVE_BT_FUZZ)
+  add_executable(fuzz_adaptive_task test/fuzz/fuzz_adaptive_task.cpp)
+  target_link_libraries(fuzz_adaptive_task adaptive_bt_adaptive)
+  target_compile_options(fuzz_adaptive_task PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_adaptive_task PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(fuzz_adaptive_task PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   foreach(target fuzz_xml_loader fuzz_script_parser)
     add_executable(${target} test/fuzz/${target}.cpp)
     target_link_libraries(${target} adaptive_bt_core)

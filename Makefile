@@ -94,12 +94,14 @@ fuzz: $(SETUP_STAMP)
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DADAPTIVE_BT_ROS_FREE_ONLY=ON -DADAPTIVE_BT_FUZZ=ON \
 	  -DADAPTIVE_BT_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
-	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_xml_loader fuzz_script_parser
-	@mkdir -p $(FUZZ_DIR)/artifacts $(FUZZ_DIR)/corpus/xml $(FUZZ_DIR)/corpus/script
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_xml_loader fuzz_script_parser fuzz_adaptive_task
+	@mkdir -p $(FUZZ_DIR)/artifacts $(FUZZ_DIR)/corpus/xml $(FUZZ_DIR)/corpus/script $(FUZZ_DIR)/corpus/adaptive
 	$(FUZZ_DIR)/fuzz/fuzz_xml_loader -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/xml.dict $(FUZZ_DIR)/corpus/xml test/fuzz/xml_loader_corpus
 	$(FUZZ_DIR)/fuzz/fuzz_script_parser -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=1024 \
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/script.dict $(FUZZ_DIR)/corpus/script test/fuzz/script_parser_corpus
+	$(FUZZ_DIR)/fuzz/fuzz_adaptive_task -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
+	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/adaptive.dict $(FUZZ_DIR)/corpus/adaptive test/fuzz/adaptive_task_corpus
 
 run: build
 	@echo "== adaptive_bt demo, in lockstep simulation: the Z1 grasps the needle valve head-on and an adaptive"

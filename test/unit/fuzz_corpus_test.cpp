@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "../fuzz/fuzz_adaptive_target.h"
 #include "../fuzz/fuzz_targets.h"
 
 namespace
@@ -46,5 +47,17 @@ TEST(FuzzCorpus, ScriptParserInputsRunCleanly)
     SCOPED_TRACE(f);
     const std::string data = read(f);
     abt_fuzz::scriptParserInput(reinterpret_cast<const uint8_t*>(data.data()), data.size());
+  }
+}
+
+TEST(FuzzCorpus, AdaptiveTaskInputsRunCleanly)
+{
+  const auto files = corpus("adaptive_task_corpus");
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files)
+  {
+    SCOPED_TRACE(f);
+    const std::string data = read(f);
+    abt_fuzz::adaptiveTaskInput(reinterpret_cast<const uint8_t*>(data.data()), data.size());
   }
 }

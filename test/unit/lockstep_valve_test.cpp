@@ -18,7 +18,6 @@
 using namespace adaptive_bt;
 using ::testing::ElementsAre;
 
-
 TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
 {
   sim::SceneConfig scene = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
