@@ -146,43 +146,39 @@ GroceryParams readGrocery(Reader& r, GroceryParams p)
   return p;
 }
 
+/// A device or object file on its own: read with the defaults, every key checked.
 template <typename Params, typename ReadFn>
-Params fromFileWithOverrides(Reader& entry, const fs::path& dir, ReadFn read, Params defaults)
+Params loadParamsFile(const std::string& path, ReadFn read)
 {
+  Reader r(loadFile(path), path);
+  Params p = read(r, Params());
+  r.checkAllKnown();
+  return p;
+}
+
+/// A scene entry: its `file` (relative to the scene) if any, then the entry's own keys on top.
+template <typename Params, typename ReadFn>
+Params fromFileWithOverrides(Reader& entry, const fs::path& dir, ReadFn read)
+{
+  Params base;
   if (entry.has("file"))
-  {
-    const std::string file = (dir / entry.get<std::string>("file", "")).lexically_normal().string();
-    Reader fr(loadFile(file), file);
-    defaults = read(fr, defaults);
-    fr.checkAllKnown();
-  }
-  return read(entry, defaults);
+    base = loadParamsFile<Params>((dir / entry.get<std::string>("file", "")).lexically_normal().string(), read);
+  return read(entry, base);
 }
 
 }  // namespace
 
 ValveParams loadValveParams(const std::string& path)
 {
-  Reader r(loadFile(path), path);
-  ValveParams p = readValve(r, ValveParams());
-  r.checkAllKnown();
-  return p;
+  return loadParamsFile<ValveParams>(path, readValve);
 }
-
 EStopParams loadEStopParams(const std::string& path)
 {
-  Reader r(loadFile(path), path);
-  EStopParams p = readEStop(r, EStopParams());
-  r.checkAllKnown();
-  return p;
+  return loadParamsFile<EStopParams>(path, readEStop);
 }
-
 GroceryParams loadGroceryParams(const std::string& path)
 {
-  Reader r(loadFile(path), path);
-  GroceryParams p = readGrocery(r, GroceryParams());
-  r.checkAllKnown();
-  return p;
+  return loadParamsFile<GroceryParams>(path, readGrocery);
 }
 
 SceneConfig loadScene(const std::string& path)
@@ -246,7 +242,7 @@ SceneConfig loadScene(const std::string& path)
     spec.axis_world = r.vec3("axis", spec.axis_world);
     spec.rotation_from_closed_rad = r.get<double>("rotation_from_closed_rad", spec.rotation_from_closed_rad);
     spec.rotation_known = r.get<bool>("rotation_known", spec.rotation_known);
-    spec.params = fromFileWithOverrides(r, dir, readValve, ValveParams());
+    spec.params = fromFileWithOverrides<ValveParams>(r, dir, readValve);
     r.checkAllKnown();
     if (spec.axis_world.norm() < 1e-9)
       throw std::runtime_error(r.where() + ": 'axis' must not be zero");
@@ -261,7 +257,7 @@ SceneConfig loadScene(const std::string& path)
     spec.cap_world = r.vec3("cap", spec.cap_world);
     spec.axis_out_world = r.vec3("axis_out", spec.axis_out_world);
     spec.latched = r.get<bool>("latched", false);
-    spec.params = fromFileWithOverrides(r, dir, readEStop, EStopParams());
+    spec.params = fromFileWithOverrides<EStopParams>(r, dir, readEStop);
     r.checkAllKnown();
     c.estops.push_back(spec);
   }
@@ -273,7 +269,7 @@ SceneConfig loadScene(const std::string& path)
     ItemSpec spec;
     spec.pose_world =
         Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) * Eigen::Quaterniond::Identity();
-    spec.params = fromFileWithOverrides(r, dir, readGrocery, GroceryParams());
+    spec.params = fromFileWithOverrides<GroceryParams>(r, dir, readGrocery);
     r.checkAllKnown();
     c.items.push_back(spec);
   }
