@@ -23,15 +23,23 @@ find_package(SQLite3 REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+find_program(ABT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ABT_PYTHON3)
+  message(FATAL_ERROR "Debian's /usr/bin/python3 is needed to generate the plugin sources (make setup installs it)")
+endif()
+
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
     sensor_msgs std_msgs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
   add_message_files(FILES JointTrajectoryPoint.msg)
   add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action)
   generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
+  # What an integrator's package links: the engine, the experience store and the adaptive
+  # runtime (the plugin API is header-only). Plugin libraries are not listed: pluginlib loads and
+  # unloads them, so nobody may link them.
   catkin_package(
-    INCLUDE_DIRS core/include plugins/include conditions/include strategies/include sim/include
-    LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
+    INCLUDE_DIRS core/include plugins/include
+    LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime
     CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs message_runtime)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
@@ -40,6 +48,8 @@ else()
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/libexec)
   set(ABT_BIN_DIR ${CMAKE_BINARY_DIR}/libexec)
 endif()
+
+# The libraries and what each may include are drawn in docs/architecture.md.
 
 #--------------------------------------------------------------------------------------- core
 add_library(adaptive_bt_core
@@ -52,6 +62,7 @@ add_library(adaptive_bt_core
   core/src/test_leaves.cpp
   core/src/tree.cpp
   core/src/tree_node.cpp
+  core/src/tree_state_observer.cpp
   core/src/xml_document.cpp)
 target_include_directories(adaptive_bt_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
@@ -78,50 +89,128 @@ add_library(adaptive_bt_sim
 target_include_directories(adaptive_bt_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(adaptive_bt_sim PUBLIC Eigen3::Eigen PRIVATE ${YAML_CPP_LIBRARIES})
 
-#------------------------------------------------------------------------- adaptive layer
-# ROS-free: the plugin API (header-only), the adaptive runtime and the plugins we ship.
-add_library(adaptive_bt_adaptive
-  plugins/src/adaptive/adaptive_runtime.cpp
-  plugins/src/adaptive/builtin_plugins.cpp
-  plugins/src/selectors/cost_minimizing_selector.cpp
-  plugins/src/selectors/fixed_order_selector.cpp
-  plugins/src/estimators/button_state_estimator.cpp
-  plugins/src/estimators/object_weight_estimator.cpp
-  plugins/src/estimators/valve_rotation_estimator.cpp
-  conditions/src/effort_limit_condition.cpp
-  conditions/src/effort_signature_condition.cpp
-  strategies/src/joint_twist_strategy.cpp)
-target_include_directories(adaptive_bt_adaptive PUBLIC
+#-------------------------------------------------------------------- plugin API and runtime
+# The plugin API: header-only, on the engine and the experience store's interface only.
+add_library(adaptive_bt_api INTERFACE)
+target_include_directories(adaptive_bt_api INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/conditions/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/strategies/include>)
-target_link_libraries(adaptive_bt_adaptive PUBLIC adaptive_bt_experience)
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(adaptive_bt_api INTERFACE adaptive_bt_core adaptive_bt_experience Eigen3::Eigen)
+
+# The adaptive runtime (ROS-free): the <AdaptiveTask> pipeline, its nodes, attempt accounting.
+add_library(adaptive_bt_runtime
+  plugins/src/runtime/adaptive_runtime.cpp
+  plugins/src/runtime/adaptive_task_expansion.cpp
+  plugins/src/runtime/adaptive_task_spec.cpp
+  plugins/src/runtime/adaptive_task_validation.cpp
+  plugins/src/runtime/attempt_ledger.cpp
+  plugins/src/runtime/plugin_instances.cpp
+  plugins/src/runtime/runtime_event_json.cpp
+  plugins/src/runtime/task_run.cpp
+  plugins/src/runtime/nodes/attempt_loop_node.cpp
+  plugins/src/runtime/nodes/check_condition_node.cpp
+  plugins/src/runtime/nodes/check_task_done_node.cpp
+  plugins/src/runtime/nodes/mark_task_done_node.cpp
+  plugins/src/runtime/nodes/node_binding.cpp
+  plugins/src/runtime/nodes/record_attempt_sample_node.cpp
+  plugins/src/runtime/nodes/select_strategy_node.cpp
+  plugins/src/runtime/nodes/strategy_guard_node.cpp
+  plugins/src/runtime/nodes/task_recovery_node.cpp)
+target_link_libraries(adaptive_bt_runtime PUBLIC adaptive_bt_api)
+
+#------------------------------------------------------------------------ shipped plugins
+# One library per kind of shipped plugin. The classes build ROS-free (a static library, also
+# tested under sanitizers); the pluginlib library adds only the export macros, generated from
+# plugin_description.xml, the one list of shipped plugins.
+set(ABT_PLUGIN_DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/plugin_description.xml)
+set(ABT_GENERATOR ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_plugin_sources.py)
+set(ABT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(ABT_SHIPPED_LIBRARIES)
+function(abt_plugin_library name)
+  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES;LINK" ${ARGN})
+  add_library(adaptive_bt_${name}_classes STATIC ${ARG_SOURCES})
+  target_include_directories(adaptive_bt_${name}_classes PUBLIC $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>)
+  target_link_libraries(adaptive_bt_${name}_classes PUBLIC adaptive_bt_api ${ARG_LINK})
+  if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+    set(exports ${ABT_GENERATED_DIR}/${name}_exports.cpp)
+    add_custom_command(OUTPUT ${exports}
+      COMMAND ${ABT_PYTHON3} ${ABT_GENERATOR} ${ABT_PLUGIN_DESCRIPTION} exports adaptive_bt_${name} ${exports}
+      DEPENDS ${ABT_PLUGIN_DESCRIPTION} ${ABT_GENERATOR}
+      COMMENT "pluginlib exports of libadaptive_bt_${name} from plugin_description.xml")
+    add_library(adaptive_bt_${name} SHARED ${exports})
+    target_include_directories(adaptive_bt_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(adaptive_bt_${name} PRIVATE adaptive_bt_${name}_classes ${catkin_LIBRARIES})
+  endif()
+  set(ABT_SHIPPED_LIBRARIES ${ABT_SHIPPED_LIBRARIES} adaptive_bt_${name} PARENT_SCOPE)
+endfunction()
+
+abt_plugin_library(selectors INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/selectors/include
+  SOURCES plugins/selectors/src/cost_minimizing_selector.cpp plugins/selectors/src/fixed_order_selector.cpp)
+abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/estimators/include
+  SOURCES plugins/estimators/src/button_state_estimator.cpp plugins/estimators/src/object_weight_estimator.cpp
+          plugins/estimators/src/valve_rotation_estimator.cpp)
+abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
+  SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp)
+abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
+  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/subtree_strategy.cpp)
+abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
+  SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
+
+# The same classes in-process, for tools and tests that run without pluginlib.
+set(ABT_REGISTRY_SOURCE ${ABT_GENERATED_DIR}/shipped_plugins.cpp)
+add_custom_command(OUTPUT ${ABT_REGISTRY_SOURCE}
+  COMMAND ${ABT_PYTHON3} ${ABT_GENERATOR} ${ABT_PLUGIN_DESCRIPTION} registry ${ABT_REGISTRY_SOURCE} ${ABT_SHIPPED_LIBRARIES}
+  DEPENDS ${ABT_PLUGIN_DESCRIPTION} ${ABT_GENERATOR}
+  COMMENT "in-process registry of the shipped plugins from plugin_description.xml")
+add_library(adaptive_bt_shipped_registry STATIC ${ABT_REGISTRY_SOURCE})
+target_include_directories(adaptive_bt_shipped_registry PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/shipped/include>)
+foreach(lib ${ABT_SHIPPED_LIBRARIES})
+  target_link_libraries(adaptive_bt_shipped_registry PUBLIC ${lib}_classes)
+endforeach()
+
+#------------------------------------------------------------------------------ lockstep host
+# The simulator behind the robot interfaces, in one process (ROS-free): above sim/ and the
+# runtime, below the tools.
+add_library(adaptive_bt_lockstep
+  sim/lockstep/src/lockstep_host.cpp
+  sim/lockstep/src/motion_state.cpp
+  sim/lockstep/src/sim_arm_motion.cpp
+  sim/lockstep/src/sim_clock.cpp
+  sim/lockstep/src/sim_device_state_source.cpp
+  sim/lockstep/src/sim_gripper.cpp
+  sim/lockstep/src/sim_joint_state_source.cpp)
+target_include_directories(adaptive_bt_lockstep PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep/include>)
+target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim)
 
 #------------------------------------------------------------------------------- ROS layers
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
-  add_library(adaptive_bt_plugins plugins/src/plugin_loader.cpp plugins/src/plugin_exports.cpp
-    plugins/src/test_leaves_library.cpp)
-  target_include_directories(adaptive_bt_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
-  target_link_libraries(adaptive_bt_plugins PUBLIC adaptive_bt_adaptive ${catkin_LIBRARIES})
+  # pluginlib behind the PluginCatalog (ROS).
+  add_library(adaptive_bt_plugin_loader plugins/loader/src/plugin_loader.cpp)
+  target_include_directories(adaptive_bt_plugin_loader PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/loader/include>)
+  target_link_libraries(adaptive_bt_plugin_loader PUBLIC adaptive_bt_api ${catkin_LIBRARIES})
 
   # The hardware nodelet (and the simulator as its Hardware backend), loaded into a manager.
   add_library(adaptive_bt_nodelets nodelets/hardware/hardware_nodelet.cpp nodelets/hardware/sim_hardware.cpp)
   target_include_directories(adaptive_bt_nodelets PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
-  target_link_libraries(adaptive_bt_nodelets adaptive_bt_adaptive adaptive_bt_sim ${catkin_LIBRARIES})
+  target_link_libraries(adaptive_bt_nodelets adaptive_bt_lockstep ${catkin_LIBRARIES})
   add_dependencies(adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
+  # Tools load every plugin, ours included, through pluginlib, as an integrator's would be.
   add_executable(bt_run tools/bt_run.cpp)
   target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
-  target_link_libraries(bt_run adaptive_bt_plugins)
+  target_link_libraries(bt_run adaptive_bt_runtime adaptive_bt_plugin_loader)
+  add_executable(sim_demo tools/sim_demo.cpp)
+  target_compile_definitions(sim_demo PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
+  target_link_libraries(sim_demo adaptive_bt_lockstep adaptive_bt_plugin_loader)
 else()
   add_executable(bt_run tools/bt_run.cpp)
-  target_link_libraries(bt_run adaptive_bt_adaptive)
+  target_link_libraries(bt_run adaptive_bt_runtime adaptive_bt_shipped_registry)
+  add_executable(sim_demo tools/sim_demo.cpp)
+  target_link_libraries(sim_demo adaptive_bt_lockstep adaptive_bt_shipped_registry)
 endif()
-
-add_executable(sim_demo tools/sim_demo.cpp)
-target_link_libraries(sim_demo adaptive_bt_adaptive adaptive_bt_sim)
 target_compile_definitions(sim_demo PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(experience tools/experience.cpp)
@@ -170,7 +259,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(random_tree_test test/unit/random_tree_test.cpp)
   abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)
   target_compile_definitions(fuzz_corpus_test PRIVATE ABT_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz")
-  target_link_libraries(fuzz_corpus_test adaptive_bt_adaptive)
+  target_link_libraries(fuzz_corpus_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(tree_state_observer_test test/unit/tree_state_observer_test.cpp)
 
   # The simulator (ROS-free).
   abt_add_unit_test(sim_test test/unit/sim_test.cpp)
@@ -180,11 +270,25 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(experience_store_test test/unit/experience_store_test.cpp)
   target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)
   abt_add_unit_test(selector_test test/unit/selector_test.cpp)
-  target_link_libraries(selector_test adaptive_bt_adaptive)
-  abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
-  target_link_libraries(lockstep_valve_test adaptive_bt_adaptive adaptive_bt_sim)
+  target_link_libraries(selector_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(conditions_test test/unit/conditions_test.cpp)
+  target_link_libraries(conditions_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(adaptive_task_test test/unit/adaptive_task_test.cpp)
-  target_link_libraries(adaptive_task_test adaptive_bt_adaptive)
+  target_link_libraries(adaptive_task_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(plugin_errors_test test/unit/plugin_errors_test.cpp)
+  target_link_libraries(plugin_errors_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(stop_with_recovery_test test/unit/stop_with_recovery_test.cpp)
+  target_link_libraries(stop_with_recovery_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  # The runtime's pipeline, stage by stage.
+  abt_add_unit_test(adaptive_task_spec_test test/unit/adaptive_task_spec_test.cpp)
+  target_link_libraries(adaptive_task_spec_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(attempt_ledger_test test/unit/attempt_ledger_test.cpp)
+  target_link_libraries(attempt_ledger_test adaptive_bt_runtime)
+  # The lockstep host: simulator, resources and runtime together.
+  abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
+  target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
+  target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 
   # bt_run against its command-line contract (runs the built tool through its wrapper).
   add_test(NAME bt_run_cli_test
@@ -205,7 +309,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     set_tests_properties(build_test_plugin_package PROPERTIES FIXTURES_SETUP test_plugins TIMEOUT 600)
 
     catkin_add_gtest(plugin_loading_test test/unit/plugin_loading_test.cpp)
-    target_link_libraries(plugin_loading_test adaptive_bt_plugins GTest::gtest GTest::gtest_main)
+    target_link_libraries(plugin_loading_test adaptive_bt_runtime adaptive_bt_plugin_loader tinyxml2::tinyxml2
+      GTest::gtest GTest::gtest_main)
+    target_compile_definitions(plugin_loading_test PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(plugin_loading_test ${ABT_SHIPPED_LIBRARIES})
     # catkin's test wrapper resets ROS_PACKAGE_PATH and CMAKE_PREFIX_PATH from the devel space,
     # so the test package is passed in ABT_TEST_* variables that the tests prepend themselves.
     set(ABT_PLUGIN_ENV
@@ -233,7 +340,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
 
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
-    target_link_libraries(plugin_rostest adaptive_bt_plugins GTest::gtest)
+    target_link_libraries(plugin_rostest adaptive_bt_runtime adaptive_bt_plugin_loader GTest::gtest)
+    add_dependencies(plugin_rostest ${ABT_SHIPPED_LIBRARIES})
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_plugin_loading.test PROPERTIES
       FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
   endif()
@@ -253,7 +361,7 @@ if(ADAPTIVE_BT_BENCH)
     target_compile_definitions(bench_sim PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     set_target_properties(bench_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     add_executable(bench_adaptive bench/bench_adaptive.cpp)
-    target_link_libraries(bench_adaptive adaptive_bt_adaptive benchmark::benchmark)
+    target_link_libraries(bench_adaptive adaptive_bt_runtime adaptive_bt_shipped_registry benchmark::benchmark)
     set_target_properties(bench_adaptive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   endif()
 endif()
@@ -261,7 +369,7 @@ endif()
 #--------------------------------------------------------------------------------------- fuzz
 if(ADAPTIVE_BT_FUZZ)
   add_executable(fuzz_adaptive_task test/fuzz/fuzz_adaptive_task.cpp)
-  target_link_libraries(fuzz_adaptive_task adaptive_bt_adaptive)
+  target_link_libraries(fuzz_adaptive_task adaptive_bt_runtime adaptive_bt_shipped_registry)
   target_compile_options(fuzz_adaptive_task PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_adaptive_task PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(fuzz_adaptive_task PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
@@ -276,12 +384,14 @@ endif()
 
 #------------------------------------------------------------------------------------ install
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
-  install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_adaptive adaptive_bt_sim adaptive_bt_plugins
-    adaptive_bt_nodelets
+  # Plugin libraries go where plugin_description.xml's "lib/lib<name>" finds them.
+  install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime adaptive_bt_plugin_loader adaptive_bt_sim
+    adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
   install(TARGETS bt_run experience sim_demo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  install(DIRECTORY core/include/ plugins/include/ conditions/include/ strategies/include/ sim/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  # The plugin API and what it stands on; shipped plugins' headers stay private to their libraries.
+  install(DIRECTORY core/include/ plugins/include/ plugins/loader/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

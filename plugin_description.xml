@@ -1,15 +1,17 @@
-<!-- Plugins shipped with adaptive_bt. Lookup names are adaptive_bt/<ClassName>. -->
+<!-- The plugins shipped with adaptive_bt: the one list. Lookup names are adaptive_bt/<ClassName>;
+     each class is declared in adaptive_bt/<namespace>/<snake_case_name>.h. The build generates
+     from this file each library's pluginlib exports and the in-process registry of
+     addShippedPlugins() (cmake/generate_plugin_sources.py), so nothing else lists them. -->
 <class_libraries>
-<library path="lib/libadaptive_bt_plugins">
-  <class name="adaptive_bt/TestLeavesLibrary" type="adaptive_bt::TestLeavesLibrary" base_class_type="adaptive_bt::NodeLibrary">
-    <description>The scripted test leaves of bt_run (TestAction, TestCondition, TestHasKey) as a node library.</description>
-  </class>
+<library path="lib/libadaptive_bt_selectors">
   <class name="adaptive_bt/CostMinimizingSelector" type="adaptive_bt::selectors::CostMinimizingSelector" base_class_type="adaptive_bt::StrategySelector">
     <description>Selects the strategy with the least estimated time to finish among those recorded efforts show to be safe.</description>
   </class>
   <class name="adaptive_bt/FixedOrderSelector" type="adaptive_bt::selectors::FixedOrderSelector" base_class_type="adaptive_bt::StrategySelector">
     <description>Selects the first strategy in a fixed order not ruled out in the trial, like a Fallback.</description>
   </class>
+</library>
+<library path="lib/libadaptive_bt_estimators">
   <class name="adaptive_bt/ValveRotationEstimator" type="adaptive_bt::estimators::ValveRotationEstimator" base_class_type="adaptive_bt::TaskStateEstimator">
     <description>Estimates a valve's rotation away from tight, shifting a tightening trial so tight reads 0.</description>
   </class>
@@ -19,17 +21,26 @@
   <class name="adaptive_bt/ObjectWeightEstimator" type="adaptive_bt::estimators::ObjectWeightEstimator" base_class_type="adaptive_bt::TaskStateEstimator">
     <description>Estimates an object's load from the joint-effort change when lifting it.</description>
   </class>
+</library>
+<library path="lib/libadaptive_bt_conditions">
   <class name="adaptive_bt/EffortLimitCondition" type="adaptive_bt::conditions::EffortLimitCondition" base_class_type="adaptive_bt::Condition">
     <description>Fails when a joint effort exceeds the running strategy's safe limit or the joint state is stale.</description>
   </class>
   <class name="adaptive_bt/EffortSignatureCondition" type="adaptive_bt::conditions::EffortSignatureCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: a joint effort held at or above a threshold (e.g. a tightened valve).</description>
   </class>
+</library>
+<library path="lib/libadaptive_bt_strategies">
+  <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>A strategy whose subtree is a BehaviorTree of the document, built from registered node types.</description>
+  </class>
   <class name="adaptive_bt/JointTwistStrategy" type="adaptive_bt::strategies::JointTwistStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Twists a grasped device by turning one arm joint through a bounded angle at a set speed.</description>
   </class>
-  <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
-    <description>A strategy whose subtree is a BehaviorTree of the document, built from registered node types.</description>
+</library>
+<library path="lib/libadaptive_bt_test_leaves">
+  <class name="adaptive_bt/TestLeavesLibrary" type="adaptive_bt::TestLeavesLibrary" base_class_type="adaptive_bt::NodeLibrary">
+    <description>The scripted test leaves of bt_run (TestAction, TestCondition, TestHasKey) as a node library.</description>
   </class>
 </library>
 <library path="lib/libadaptive_bt_nodelets">

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/core/test_leaves.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
 #include "adaptive_bt/plugin_loader.h"
+#else
+#include "adaptive_bt/shipped_plugins.h"
 #endif
 
 namespace
@@ -381,12 +382,14 @@ int main(int argc, char** argv)
   // Declared before the factory so it outlives it and every tree.
   PluginLoader plugins;
 #endif
-  // Adaptive tasks (<AdaptiveTask>): our plugins in-process, others through pluginlib. Their
-  // events go to stderr as JSON lines (stdout carries only the contract's output).
+  // Adaptive tasks (<AdaptiveTask>): every plugin, ours included, through pluginlib (the
+  // ROS-free build has only ours, in-process). Their events go to stderr as JSON lines (stdout
+  // carries only the contract's output).
   auto catalog = std::make_shared<PluginCatalog>();
-  addBuiltinPlugins(*catalog);
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
   plugins.installInto(*catalog);
+#else
+  addShippedPlugins(*catalog);
 #endif
   std::shared_ptr<ExperienceStore> store;
   if (!options.experience.empty())
@@ -415,7 +418,14 @@ int main(int argc, char** argv)
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
       plugins.loadNodeLibrary(name, factory);
 #else
-      throw RuntimeError("cannot load '" + name + "': this build of bt_run has no plugin support (ROS-free build)");
+      // The ROS-free build has no pluginlib: only the node libraries we ship, in-process.
+      std::shared_ptr<NodeLibrary> library = createShippedNodeLibrary(name);
+      if (!library)
+        throw RuntimeError("cannot load node library '" + name +
+                           "': this build of bt_run has no pluginlib (ROS-free build), only the node libraries "
+                           "shipped with adaptive_bt");
+      library->registerNodes(factory, name);
+      factory.addKeepAlive(library);
 #endif
     }
     if (options.models)

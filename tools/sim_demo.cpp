@@ -14,11 +14,14 @@
 #include <vector>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
-#include "adaptive_bt/core/clock.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
-#include "adaptive_bt/lockstep/sim_resources.h"
+#include "adaptive_bt/lockstep/lockstep_host.h"
 #include "adaptive_bt/sim/scene.h"
+#ifdef ADAPTIVE_BT_WITH_PLUGINS
+#include "adaptive_bt/plugin_loader.h"
+#else
+#include "adaptive_bt/shipped_plugins.h"
+#endif
 
 #ifndef ABT_SOURCE_DIR
 #define ABT_SOURCE_DIR "."
@@ -68,21 +71,12 @@ std::string describe(const RuntimeEvent& e)
     case RuntimeEvent::Type::TASK_ENDED:
       return out + "task '" + e.task + "' " + (e.success ? "succeeded" : "failed: " + e.reason) + " after " +
              std::to_string(e.counted_attempts) + " counted attempt(s)";
+    case RuntimeEvent::Type::PLUGIN_ERROR:
+      return out + "plugin error: " + e.plugin + ": " + e.reason;
+    case RuntimeEvent::Type::STOP_REQUESTED:
+      return out + "stop requested: " + e.reason;
   }
   return out;
-}
-
-bool graspHub(sim::Simulator& sim, const std::string& valve)
-{
-  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.translation() = sim.armBaseWorld().inverse() * sim.valveSpec(valve).hub_world;
-  const auto ik = sim.arm().inverseKinematics(target, sim.q());
-  if (!ik.converged || !sim.startTrajectory({ { ik.q, 3.0 } }).empty())
-    return false;
-  sim.stepFor(3.2);
-  sim.commandGripper(true, 10.0);
-  sim.stepFor(0.8);
-  return sim.graspKind() == sim::Simulator::GraspKind::VALVE_HEAD_ON;
 }
 
 }  // namespace
@@ -161,49 +155,48 @@ int main(int argc, char** argv)
     scene.seed = uint64_t(seed);
   const std::string valve = scene.valves.front().params.name;
 
+#ifdef ADAPTIVE_BT_WITH_PLUGINS
+  // Our plugins through pluginlib, as an integrator's would be.
+  PluginLoader plugins;
+  auto catalog = std::make_shared<PluginCatalog>();
+  plugins.installInto(*catalog);
+#else
+  auto catalog = std::make_shared<PluginCatalog>();
+  addShippedPlugins(*catalog);
+#endif
+
   bool all_ok = true;
   for (long trial = 0; trial < trials; ++trial)
   {
     sim::SceneConfig trial_scene = scene;
     trial_scene.seed = scene.seed + uint64_t(trial);
-    auto sim = std::make_shared<sim::Simulator>(trial_scene);
+    lockstep::LockstepHostOptions options;
+    options.device = valve;
+    options.store = store;
+    options.runtime.run = "sim_demo";
+    options.runtime.device_instance = valve;
+    options.runtime.seed = trial_scene.seed;
+    options.runtime.trial_index = int(trial);
+    lockstep::LockstepHost host(trial_scene, catalog, options);
+    sim::Simulator& sim = host.simulator();
     std::cout << "== trial " << trial + 1 << " of " << trials << ": " << valve << ", "
-              << formatRounded(sim->valve(valve).rotationToClosed(), 3)
+              << formatRounded(sim.valve(valve).rotationToClosed(), 3)
               << " rad from closed (unknown to the robot), seed " << trial_scene.seed << "\n";
-    if (!graspHub(*sim, valve))
+    if (!host.graspValveHubHeadOn(valve))
     {
       std::cerr << "sim_demo: the arm could not reach and grasp the hub of " << valve << "\n";
       return 2;
     }
-
-    auto resources = std::make_shared<ResourceRegistry>();
-    resources->add<JointStateSource>(std::make_shared<lockstep::SimJointStateSource>(sim));
-    resources->add<DeviceStateSource>(std::make_shared<lockstep::SimDeviceStateSource>(sim, valve));
-    resources->add<ArmMotion>(std::make_shared<lockstep::SimArmMotion>(sim));
-    resources->add<GripperControl>(std::make_shared<lockstep::SimGripper>(sim));
-    resources->add<GripperControl>(std::make_shared<lockstep::SimGripper>(sim));
-    auto catalog = std::make_shared<PluginCatalog>();
-    addBuiltinPlugins(*catalog);
-    AdaptiveRuntime runtime(resources, catalog, store);
-    RuntimeOptions options;
-    options.run = "sim_demo";
-    options.device_instance = valve;
-    options.seed = trial_scene.seed;
-    options.trial_index = int(trial);
-    runtime.setOptions(options);
-    runtime.setEventSink(
+    host.runtime().setEventSink(
         [quiet](const RuntimeEvent& e)
         {
           if (!quiet)
             std::cout << describe(e) << "\n";
         });
-    NodeFactory factory;
-    runtime.install(factory);
-    factory.setClock(std::make_shared<lockstep::SimClock>(sim));
     Tree tree;
     try
     {
-      tree = factory.createTreeFromFile(tree_path);
+      tree = host.loadTree(tree_path);
     }
     catch (const std::exception& e)
     {
@@ -211,40 +204,31 @@ int main(int argc, char** argv)
       return 2;
     }
 
-    const double start_s = sim->now();
-    const auto wall_start = std::chrono::steady_clock::now();
-    NodeStatus status = NodeStatus::RUNNING;
-    const double limit_s = 600.0;
-    while (status == NodeStatus::RUNNING && sim->now() - start_s < limit_s)
-    {
-      sim->step();
-      status = tree.tickOnce();
-    }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    const double sim_s = sim->now() - start_s;
+    const lockstep::LockstepHost::RunResult run = host.run(tree, 600.0);
     std::string tried;
     int counted = 0;
     double ratio = 0.0;
-    for (const auto& name : runtime.taskNames())
-      if (const TaskReport* r = runtime.report(name))
+    for (const auto& name : host.runtime().taskNames())
+      if (const TaskReport* r = host.runtime().report(name))
       {
         counted += r->counted_attempts;
         ratio = std::max(ratio, r->max_effort_ratio);
         for (const auto& a : r->attempts)
           tried += (tried.empty() ? "" : ", ") + a.record.strategy;
       }
-    const bool ok = status == NodeStatus::SUCCESS;
+    const bool ok = run.status == NodeStatus::SUCCESS;
     all_ok = all_ok && ok;
     std::cout << "-- "
-              << (ok                              ? "SUCCESS"
-                  : status == NodeStatus::RUNNING ? "TIMED OUT"
-                                                  : "FAILURE")
-              << " in " << formatRounded(sim_s, 4) << " s simulated (" << formatRounded(wall_s * 1000.0, 3)
-              << " ms wall, " << formatRounded(sim_s / std::max(wall_s, 1e-9), 3) << "x real time); attempts: " << tried
+              << (ok                                  ? "SUCCESS"
+                  : run.status == NodeStatus::RUNNING ? "TIMED OUT"
+                                                      : "FAILURE")
+              << " in " << formatRounded(run.simulated_s, 4) << " s simulated ("
+              << formatRounded(run.wall_s * 1000.0, 3) << " ms wall, "
+              << formatRounded(run.simulated_s / std::max(run.wall_s, 1e-9), 3) << "x real time); attempts: " << tried
               << "; counted " << counted << "; largest effort / safe limit " << formatRounded(ratio, 3)
-              << "; damage events " << sim->damageEvents() << "; valve seating torque reached "
-              << formatRounded(sim->valve(valve).maxSeatingTorqueNm(), 3) << " N·m ("
-              << (sim->valve(valve).isTight() ? "tight" : "not tight") << ")\n";
+              << "; damage events " << sim.damageEvents() << "; valve seating torque reached "
+              << formatRounded(sim.valve(valve).maxSeatingTorqueNm(), 3) << " N·m ("
+              << (sim.valve(valve).isTight() ? "tight" : "not tight") << ")\n";
   }
   return all_ok ? 0 : 1;
 }

@@ -27,34 +27,43 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
     return { false, "joint state is stale: " + formatRounded(ctx.now_s - r.stamp_s) + " s old (limit " +
                         formatRounded(stale_after_s_) + " s)" };
   const auto& limits = ctx.active_strategy->effortLimits();
-  if (cached_strategy_ != ctx.active_strategy || cached_names_ != r.names)
+  if (indexed_strategy_ != ctx.active_strategy)
   {
-    cached_strategy_ = ctx.active_strategy;
-    cached_names_ = r.names;
-    cached_index_.clear();
+    std::vector<std::string> joints;
     for (const auto& lim : limits)
-    {
-      auto it = std::find(r.names.begin(), r.names.end(), lim.joint);
-      cached_index_.push_back(it == r.names.end() ? -1 : int(it - r.names.begin()));
-    }
+      joints.push_back(lim.joint);
+    index_.setWanted(std::move(joints));
+    indexed_strategy_ = ctx.active_strategy;
   }
+  const std::vector<int>& index = index_.indicesIn(r.names);
+  // The debounce counts readings, not checks: a tick that sees the same reading again
+  // neither adds to the count nor clears it.
+  const bool new_reading = r.stamp_s != last_counted_stamp_s_;
   for (size_t k = 0; k < limits.size(); ++k)
   {
-    const int idx = cached_index_[k];
-    if (idx < 0 || size_t(idx) >= r.effort_nm.size())
+    if (index[k] < 0)
       return { false, "joint '" + limits[k].joint + "' is missing from the joint state" };
-    const double effort = r.effort_nm[size_t(idx)];
+    const double effort = JointIndexMap::valueAt(r.effort_nm, index[k]);
     if (!std::isfinite(effort))
       return { false, "joint '" + limits[k].joint + "' reports a non-finite effort" };
     if (std::fabs(effort) > limits[k].limit_nm)
     {
-      if (++over_count_ >= debounce_samples_)
+      if (new_reading)
+      {
+        ++over_count_;
+        last_counted_stamp_s_ = r.stamp_s;
+      }
+      if (over_count_ >= debounce_samples_)
         return { false, limits[k].joint + " effort " + formatRounded(std::fabs(effort)) + " Nm > safe limit " +
                             formatRounded(limits[k].limit_nm) + " Nm of " + ctx.active_strategy->name() };
       return {};
     }
   }
-  over_count_ = 0;
+  if (new_reading)
+  {
+    over_count_ = 0;
+    last_counted_stamp_s_ = r.stamp_s;
+  }
   return {};
 }
 

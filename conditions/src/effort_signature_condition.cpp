@@ -11,6 +11,7 @@ void EffortSignatureCondition::onConfigure(const ParameterMap& params, const Res
 {
   joints_ = resources.getShared<JointStateSource>(describe());
   joint_ = params.require<std::string>("joint");
+  index_.setWanted({ joint_ });
   threshold_nm_ = params.require<double>("threshold_nm");
   samples_ = params.get<int>("samples", samples_);
   strategies_ = params.get<std::vector<std::string>>("strategies", {});
@@ -27,9 +28,7 @@ ConditionResult EffortSignatureCondition::onCheck(const ConditionContext& ctx)
   if (!r.received() || r.stamp_s == last_stamp_s_)
     return { count_ >= samples_, "" };  // count each reading once
   last_stamp_s_ = r.stamp_s;
-  auto it = std::find(r.names.begin(), r.names.end(), joint_);
-  const size_t i = size_t(it - r.names.begin());
-  const double effort = it == r.names.end() || i >= r.effort_nm.size() ? std::nan("") : r.effort_nm[i];
+  const double effort = JointIndexMap::valueAt(r.effort_nm, index_.indicesIn(r.names)[0]);
   count_ = std::isfinite(effort) && std::fabs(effort) >= threshold_nm_ ? count_ + 1 : 0;
   if (count_ >= samples_)
     return { true, joint_ + " effort " + formatRounded(std::fabs(effort)) + " N·m held at or above " +

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "adaptive_bt/lockstep/sim_resources.h"
+#include "adaptive_bt/lockstep/motion_state.h"
 #include "adaptive_bt/sim/scene.h"
 
 namespace adaptive_bt::nodelets

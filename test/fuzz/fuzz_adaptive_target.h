@@ -8,7 +8,7 @@
 #include <string>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/core/test_leaves.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 
@@ -23,7 +23,7 @@ inline void adaptiveTaskInput(const uint8_t* data, size_t size)
   static const auto catalog = []
   {
     auto c = std::make_shared<adaptive_bt::PluginCatalog>();
-    adaptive_bt::addBuiltinPlugins(*c);
+    adaptive_bt::addShippedPlugins(*c);
     return c;
   }();
   const std::string text(reinterpret_cast<const char*>(data), size);

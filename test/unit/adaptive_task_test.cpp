@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/core/clock.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "valve_world.h"
@@ -90,7 +90,7 @@ struct Harness
   {
     resources->add<JointStateSource>(world);
     resources->add<DeviceStateSource>(std::make_shared<ValveDevice>(world));
-    addBuiltinPlugins(*catalog);
+    addShippedPlugins(*catalog);
     auto w = world;
     catalog->addFactory<Strategy>("test/TestTwistStrategy", [w] { return std::make_shared<TestTwistStrategy>(w); });
     catalog->addFactory<Condition>("test/ValveTight", [w] { return std::make_shared<ValveTightCondition>(w); });
@@ -495,7 +495,7 @@ TEST(AdaptiveTask, MissingResourceFailsAtLoadWithItsType)
 {
   auto resources = std::make_shared<ResourceRegistry>();  // no joint state, no device
   auto catalog = std::make_shared<PluginCatalog>();
-  addBuiltinPlugins(*catalog);
+  addShippedPlugins(*catalog);
   AdaptiveRuntime runtime(resources, catalog, nullptr);
   NodeFactory factory;
   runtime.install(factory);
@@ -519,7 +519,7 @@ TEST(AdaptiveTask, MissingResourceFailsAtLoadWithItsType)
 TEST(AdaptiveTask, TaskWithoutTaskConditionsCompletesWhenItsStrategySucceeds)
 {
   auto catalog = std::make_shared<PluginCatalog>();
-  addBuiltinPlugins(*catalog);
+  addShippedPlugins(*catalog);
   AdaptiveRuntime runtime(nullptr, catalog, std::make_shared<SqliteExperienceStore>(":memory:"));
   NodeFactory factory;
   runtime.install(factory);

@@ -9,10 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
-#include "adaptive_bt/core/clock.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
-#include "adaptive_bt/lockstep/sim_resources.h"
+#include "adaptive_bt/lockstep/lockstep_host.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/sim/scene.h"
 
 using namespace adaptive_bt;
@@ -23,46 +22,25 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   sim::SceneConfig scene = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
   scene.valves[0].rotation_from_closed_rad = 1.2;
   scene.sensors.grasp_offset_m = 0.0;
-  auto sim = std::make_shared<sim::Simulator>(scene);
-
-  // Grasp the hub head-on (the setup of every attempt would do this; here once).
-  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.translation() = sim->armBaseWorld().inverse() * sim->valveSpec("needle_valve").hub_world;
-  const auto ik = sim->arm().inverseKinematics(target, sim->q());
-  ASSERT_TRUE(ik.converged);
-  ASSERT_EQ(sim->startTrajectory({ { ik.q, 3.0 } }), "");
-  sim->stepFor(3.2);
-  sim->commandGripper(true, 10.0);
-  sim->stepFor(0.8);
-  ASSERT_EQ(sim->graspKind(), sim::Simulator::GraspKind::VALVE_HEAD_ON);
-
-  auto resources = std::make_shared<ResourceRegistry>();
-  resources->add<JointStateSource>(std::make_shared<lockstep::SimJointStateSource>(sim));
-  resources->add<DeviceStateSource>(std::make_shared<lockstep::SimDeviceStateSource>(sim, "needle_valve"));
-  resources->add<ArmMotion>(std::make_shared<lockstep::SimArmMotion>(sim));
-  resources->add<GripperControl>(std::make_shared<lockstep::SimGripper>(sim));
   auto catalog = std::make_shared<PluginCatalog>();
-  addBuiltinPlugins(*catalog);
+  addShippedPlugins(*catalog);
   auto store = std::make_shared<SqliteExperienceStore>(":memory:");
-  AdaptiveRuntime runtime(resources, catalog, store);
-  RuntimeOptions options;
-  options.include_earlier_trials = false;
-  runtime.setOptions(options);
-  NodeFactory factory;
-  runtime.install(factory);
-  factory.setClock(std::make_shared<lockstep::SimClock>(sim));
+  lockstep::LockstepHostOptions options;
+  options.store = store;
+  options.runtime.include_earlier_trials = false;
+  lockstep::LockstepHost host(scene, catalog, options);
+  ASSERT_EQ(host.device(), "needle_valve");
+  // Grasp the hub head-on (the setup of every attempt would do this; here once).
+  ASSERT_TRUE(host.graspValveHubHeadOn("needle_valve"));
+  sim::Simulator* sim = &host.simulator();
+  AdaptiveRuntime& runtime = host.runtime();
 
   // Wrist effort while turning: packing 0.15 + joint6 damping (1 N·m·s/rad) x speed + joint
   // friction 1 N·m: 1.75 N·m at 0.6 rad/s (about 2.05 N·m while the servo catches up after
   // starting from rest, with stiction), 1.3 N·m at 0.15 rad/s. The fast strategy's 2.3 N·m
   // limit leaves room for running, not for the seat (2 N·m more at closed).
-  Tree tree = factory.createTreeFromFile(std::string(ABT_SOURCE_DIR) + "/trees/tasks/needle_valve_tighten_wrist.xml");
-  NodeStatus status = NodeStatus::RUNNING;
-  for (int i = 0; i < 20000 && status == NodeStatus::RUNNING; ++i)
-  {
-    sim->step();
-    status = tree.tickOnce();
-  }
+  Tree tree = host.loadTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/needle_valve_tighten_wrist.xml");
+  const NodeStatus status = host.run(tree, 40.0).status;
   const TaskReport& r = *runtime.report("tighten");
   std::string story;
   for (const auto& a : r.attempts)

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/selectors/cost_minimizing_selector.h"
 #include "adaptive_bt/selectors/fixed_order_selector.h"
@@ -184,7 +184,7 @@ TEST(CostMinimizingSelector, PackingThroughTheRuntimeSlowsDownForHeavierObjects)
   auto resources = std::make_shared<ResourceRegistry>();
   resources->add<EffortSnapshots>(snapshots);
   auto catalog = std::make_shared<PluginCatalog>();
-  addBuiltinPlugins(*catalog);
+  addShippedPlugins(*catalog);
   AdaptiveRuntime runtime(resources, catalog, std::make_shared<SqliteExperienceStore>(":memory:"));
   NodeFactory factory;
   runtime.install(factory);

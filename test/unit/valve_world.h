@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/builtin_plugins.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/robot_resources.h"
 

@@ -12,6 +12,7 @@
 #include "adaptive_bt/plugin_catalog.h"
 #include "adaptive_bt/resource_registry.h"
 #include "adaptive_bt/robot_resources.h"
+#include "adaptive_bt/runtime_event.h"
 #include "adaptive_bt/strategy.h"
 #include "adaptive_bt/strategy_selector.h"
 #include "adaptive_bt/task_state_estimator.h"
@@ -31,17 +32,6 @@ struct RuntimeOptions
   bool include_earlier_trials = true;
 };
 
-/// One attempt as reported (the record without its samples, plus its accounting).
-struct AttemptReport
-{
-  AttemptRecord record;  ///< samples are not kept here; they are in the store
-  size_t sample_count = 0;
-  /// Counted against max_attempts; decided when the attempt ends, or for a STRATEGY_SWITCH
-  /// cause when the next strategy is selected (or the task ends).
-  bool counted = false;
-  bool counted_decided = false;
-};
-
 /// The outcome of one run (trial) of an adaptive task.
 struct TaskReport
 {
@@ -49,6 +39,8 @@ struct TaskReport
   int64_t trial_id = 0;
   bool running = false;
   bool success = false;
+  /// Ended by requestStop(): the strategy was halted and the recovery ran.
+  bool stopped = false;
   int counted_attempts = 0;
   std::string exit_reason;  ///< why it failed ("" on success)
   double start_s = 0.0;
@@ -58,35 +50,26 @@ struct TaskReport
   std::vector<AttemptReport> attempts;
 };
 
-/// What the runtime tells an operator (logged, published by the executor).
-struct RuntimeEvent
+/// How close one joint is to the running strategy's safe limit, from the latest reading.
+struct JointHeadroom
 {
-  enum class Type
-  {
-    TASK_STARTED,
-    STRATEGY_SELECTED,
-    SELECTION_FAILED,
-    ATTEMPT_ENDED,
-    TASK_ENDED,
-  };
-  Type type = Type::TASK_STARTED;
-  std::string task;
-  double time_s = 0.0;
-  int attempt_index = 0;
-  int counted_attempts = 0;
-  Selection selection;    ///< STRATEGY_SELECTED, SELECTION_FAILED
-  AttemptReport attempt;  ///< ATTEMPT_ENDED
-  bool success = false;   ///< TASK_ENDED
-  std::string reason;
-
-  /// One line of JSON.
-  std::string toJson() const;
+  std::string joint;
+  double effort_nm = 0.0;    ///< NaN when the reading lacks the joint
+  double limit_nm = 0.0;     ///< the active strategy's safe limit
+  double headroom_nm = 0.0;  ///< limit − |effort| (negative: over the limit)
+  double ratio = 0.0;        ///< |effort| / limit
 };
-
-const char* toStr(RuntimeEvent::Type type);
 
 /// The adaptive-BT layer: holds plugin instances, expands `<AdaptiveTask>` elements into
 /// engine nodes (ARCHITECTURE §4), and runs the attempt accounting and recording.
+///
+/// Loading an `<AdaptiveTask>` goes through a pipeline whose stages are public and tested on
+/// their own: parse (runtime/adaptive_task_spec.h), validate (adaptive_task_validation.h),
+/// instantiate its plugins all or nothing (a failed load registers nothing, so a corrected
+/// reload with the same names works), expand (adaptive_task_expansion.h, a pure function).
+/// While it runs, the attempt accounting is an AttemptLedger (runtime/attempt_ledger.h) and
+/// every attempt is written to the store in one transaction with its accounting (and, when it
+/// ends the trial, the trial's result and state offset).
 ///
 /// The `<AdaptiveTask>` element (usable anywhere a node is, so a task can sit inside a larger
 /// tree):
@@ -105,11 +88,16 @@ const char* toStr(RuntimeEvent::Type type);
 /// (addStrategy() ...). `selector="NAME"` / `estimator="NAME"` attributes do the same for the
 /// selector and estimator. Setup, Exit and Recovery are optional.
 ///
-/// Node types it registers (a BT.CPP user registers them like any custom node):
-/// AttemptLoop, SelectStrategy, CheckCondition, RecordAttemptSample, MarkTaskDone,
-/// CheckTaskDone.
+/// Node types it registers (a BT.CPP user registers them like any custom node): AttemptLoop,
+/// SelectStrategy, CheckCondition, RecordAttemptSample, MarkTaskDone, CheckTaskDone,
+/// StrategyGuard, TaskRecovery. Each is bound to its task when the tree is built.
 ///
-/// Threading: everything runs on the thread that builds and ticks the trees.
+/// Plugins that throw never take the process down: the runtime catches the exception where it
+/// calls the plugin, emits a PLUGIN_ERROR event naming the plugin and its message, and fails
+/// closed (docs/adaptive.md, "When a plugin throws").
+///
+/// Threading: everything runs on the thread that builds and ticks the trees, including
+/// requestStop().
 class AdaptiveRuntime
 {
 public:
@@ -119,8 +107,9 @@ public:
   AdaptiveRuntime(const AdaptiveRuntime&) = delete;
   AdaptiveRuntime& operator=(const AdaptiveRuntime&) = delete;
 
-  /// Registers the expander and the node types into `factory`, which must outlive nothing
-  /// more than this runtime's trees (strategies register their nodes into it at load).
+  /// Registers the expander and the node types into `factory`. Strategies register their
+  /// node types into it when a task that uses them loads; the factory must not outlive the
+  /// runtime's plugin instances' libraries (keep the runtime alive longer).
   void install(NodeFactory& factory);
 
   /// Scope and visibility for the trials that start from now on.
@@ -141,14 +130,28 @@ public:
   void addEstimator(const std::string& name, std::shared_ptr<TaskStateEstimator> estimator, const std::string& type,
                     const ParameterMap& params);
 
+  /// Stops a running task with recovery: in its next tick the running strategy (or the
+  /// setup) is halted, so the arm stops; the recovery subtree then runs to completion on the
+  /// following ticks; the task ends failed and stopped, the attempt in flight recorded as
+  /// halted and not counted. A recovery already running (after a failed attempt) finishes
+  /// first. Returns false when the task is not running. A plain halt() of the tree keeps
+  /// BehaviorTree.CPP's meaning (everything stops at once, no recovery).
+  bool requestStop(const std::string& task, const std::string& reason);
+  /// requestStop() on every running task; returns how many were running.
+  int requestStopAll(const std::string& reason);
+
+  /// Per-joint headroom of the running strategy of `task` against its safe limits, from the
+  /// latest joint reading; empty when no strategy runs or the host has no JointStateSource.
+  std::vector<JointHeadroom> headroom(const std::string& task) const;
+
   /// The report of the latest (or running) trial of `task`, or nullptr if it never ran.
   const TaskReport* report(const std::string& task) const;
+  /// Names of the tasks loaded, sorted.
   std::vector<std::string> taskNames() const;
   ExperienceStore* store() const;
 
-  struct Impl;
-
 private:
+  struct Impl;
   std::shared_ptr<Impl> impl_;
 };
 

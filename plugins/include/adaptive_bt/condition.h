@@ -45,8 +45,12 @@ class Condition : public PluginBase
 {
 public:
   /// Checks the condition. Threading: the tick thread; must not block and should take
-  /// microseconds (it runs on every tick). Exceptions become FAILURE of the node with the
-  /// message logged.
+  /// microseconds (it runs on every tick). An exception never leaves the runtime: it becomes
+  /// a PLUGIN_ERROR event naming this condition and its message, and the runtime fails closed —
+  /// a strategy condition that throws counts as violated (the strategy is halted in the same
+  /// tick); a task condition that throws counts as not done and ends the attempt as a counted
+  /// failure, since nobody can tell whether the task is done. The same holds for
+  /// resetForAttempt().
   ConditionResult check(const ConditionContext& context) { return onCheck(context); }
   /// Called when an attempt starts (clears per-attempt state such as a latched spike).
   void resetForAttempt() { onResetForAttempt(); }

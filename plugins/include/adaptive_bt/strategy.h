@@ -59,8 +59,11 @@ struct ParameterRange
 ///   parameter_max: 1.0
 /// \endcode
 /// The subtree is instantiated under the adaptive task as
-/// `<SubTree ID="{subtreeId()}" strategy="{name}" parameter="{task_parameter}"/>`, so its nodes
-/// read the selected parameter from the `parameter` key of their blackboard.
+/// `<SubTree ID="{subtreeId()}" strategy="{name}" parameter="{task_parameter}"/>` inside a
+/// StrategyGuard, so its nodes read the selected parameter from the `parameter` key of their
+/// blackboard. A node of the subtree that throws (ticking or halting) does not take the
+/// process down: the guard halts the subtree, cancels the host's ArmMotion, emits a
+/// PLUGIN_ERROR event, and the attempt ends as a counted failure.
 class Strategy : public PluginBase
 {
 public:

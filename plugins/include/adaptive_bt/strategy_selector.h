@@ -64,7 +64,10 @@ class StrategySelector : public PluginBase
 {
 public:
   /// Threading: tick thread, once per attempt (not per tick); may query the store, must not
-  /// block on anything else. Must fill one assessment per candidate.
+  /// block on anything else. Must fill one assessment per candidate. `request.state` may be
+  /// unavailable (TaskState::available false: the estimator failed); each selector documents
+  /// what it does then. A selector that throws (or names a strategy that is not a candidate)
+  /// ends the attempt as a counted failure; the next attempt asks it again.
   Selection select(const SelectionRequest& request) { return onSelect(request); }
 
 protected:

@@ -16,7 +16,10 @@ public:
   /// Threading: tick thread, before the trial's first attempt; must not block.
   void beginTrial(const std::optional<double>& known_initial_state) { onBeginTrial(known_initial_state); }
   /// The current estimate. Threading: tick thread, called on every tick while a strategy runs;
-  /// must not block and should take microseconds.
+  /// must not block and should take microseconds. When it throws, or returns a non-finite
+  /// value or goal, the runtime emits a PLUGIN_ERROR event and treats the state as unknown for
+  /// the attempt (TaskState::available false for the selector; the attempt recorded with
+  /// state_known false): nothing is invented.
   TaskState estimate() const { return onEstimate(); }
   /// The task was completed. Returns the per-trial offset to record, if the estimator's
   /// states of this trial are to be read as (raw − offset) from now on (a tightened valve

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "adaptive_bt/condition.h"
+#include "adaptive_bt/joint_index_map.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt::conditions
@@ -38,6 +39,7 @@ private:
   std::vector<std::string> strategies_;
   int count_ = 0;
   double last_stamp_s_ = -1.0;
+  JointIndexMap index_;
 };
 
 }  // namespace adaptive_bt::conditions

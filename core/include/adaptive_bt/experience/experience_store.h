@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,35 @@ struct ExperienceCounts
   uint64_t samples = 0;
 };
 
+/// Whether an earlier attempt counted against max_attempts (a strategy-switch attempt is
+/// decided when the next strategy is chosen or the trial ends).
+struct AccountingDecision
+{
+  int64_t attempt_id = 0;
+  bool counted = false;
+};
+
+/// How a trial ended.
+struct TrialResult
+{
+  bool success = false;
+  std::string reason;
+  int counted_attempts = 0;
+  double duration_s = 0.0;
+};
+
+/// Everything written when an attempt ends (and, when it is the trial's last, the trial's
+/// end), in ONE transaction: all of it is stored or none of it.
+struct AttemptCommit
+{
+  int64_t trial_id = 0;
+  const AttemptRecord* attempt = nullptr;  ///< null: the trial ends with no attempt in flight
+  std::optional<bool> attempt_counted;     ///< the attempt's own accounting, when decided now
+  std::vector<AccountingDecision> earlier_decisions;
+  std::optional<double> state_offset;  ///< the trial's offset (finite)
+  std::optional<TrialResult> trial_result;
+};
+
 /// Persistent record of every attempt, and the queries a selector needs.
 ///
 /// Threading: one instance belongs to one thread at a time (the thread that ticks the tree).
@@ -74,6 +104,25 @@ public:
 
   /// Starts a trial and returns its id (ids increase: a later trial has a larger id).
   virtual int64_t beginTrial(const TrialScope& scope) = 0;
+  /// Validates everything first (throws ExperienceStoreError naming what is wrong, writing
+  /// nothing), then writes it in one transaction; returns the attempt's id (0 without one).
+  /// TEMPORARY stand-in until the store's transactional commit lands: separate writes.
+  virtual int64_t commit(const AttemptCommit& c)
+  {
+    int64_t id = 0;
+    if (c.attempt)
+      id = recordAttempt(*c.attempt);
+    if (c.attempt_counted && id > 0)
+      recordAccounting(id, *c.attempt_counted);
+    for (const auto& d : c.earlier_decisions)
+      recordAccounting(d.attempt_id, d.counted);
+    if (c.state_offset)
+      recordStateOffset(c.trial_id, *c.state_offset);
+    if (c.trial_result)
+      endTrial(c.trial_id, c.trial_result->success, c.trial_result->reason, c.trial_result->counted_attempts,
+               c.trial_result->duration_s);
+    return id;
+  }
   /// Records one attempt, its samples and its binned summary in one transaction; returns its id.
   virtual int64_t recordAttempt(const AttemptRecord& attempt) = 0;
   /// Records whether an attempt counted against max_attempts (decided after it ended when its

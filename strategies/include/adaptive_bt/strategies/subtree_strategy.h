@@ -16,14 +16,11 @@ namespace adaptive_bt::strategies
 class SubtreeStrategy : public Strategy
 {
 public:
-  std::string subtreeXml() const override { return "<root BTCPP_format=\"4\"/>"; }
+  std::string subtreeXml() const override;
   std::string subtreeId() const override { return tree_; }
 
 protected:
-  void onConfigure(const ParameterMap& params, const ResourceRegistry&) override
-  {
-    tree_ = params.require<std::string>("tree");
-  }
+  void onConfigure(const ParameterMap& params, const ResourceRegistry& resources) override;
 
 private:
   std::string tree_;
