@@ -1,2 +1,130 @@
+// The shipped conditions against a scripted joint-state stream: debouncing counts readings, not
+// checks; stale, missing and non-finite data fire; the effort signature counts each reading once.
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
-TEST(Placeholder, ToBeWritten) {}
+
+#include "adaptive_bt/conditions/effort_limit_condition.h"
+#include "adaptive_bt/conditions/effort_signature_condition.h"
+#include "adaptive_bt/strategies/subtree_strategy.h"
+
+using namespace adaptive_bt;
+using ::testing::HasSubstr;
+
+namespace
+{
+ParameterMap params(std::map<std::string, std::string> values)
+{
+  return ParameterMap(std::move(values));
+}
+
+struct Stream : public JointStateSource
+{
+  JointStateReading r;
+  Stream()
+  {
+    r.names = { "elbow", "wrist" };
+    r.effort_nm = { 0.0, 0.0 };
+    r.stamp_s = 0.0;
+  }
+  const JointStateReading& latest() const override { return r; }
+  /// A new reading: wrist effort `wrist_nm`, stamped `t_s`.
+  void publish(double t_s, double wrist_nm)
+  {
+    r.stamp_s = t_s;
+    r.effort_nm = { 0.0, wrist_nm };
+  }
+};
+
+struct Fixture
+{
+  std::shared_ptr<Stream> stream = std::make_shared<Stream>();
+  ResourceRegistry resources;
+  std::shared_ptr<Strategy> strategy = std::make_shared<strategies::SubtreeStrategy>();
+  std::string task = "t";
+  Fixture()
+  {
+    resources.add<JointStateSource>(stream);
+    strategy->initialize("low", "adaptive_bt/SubtreeStrategy",
+                         params({ { "tree", "T" }, { "joints", "wrist" }, { "effort_limits_nm", "10" } }), resources);
+  }
+  ConditionContext context(double now_s) const
+  {
+    ConditionContext c;
+    c.task = &task;
+    c.active_strategy = strategy.get();
+    c.now_s = now_s;
+    return c;
+  }
+};
+
+}  // namespace
+
+TEST(EffortLimitCondition, DebounceCountsNewReadingsNotChecks)
+{
+  Fixture f;
+  conditions::EffortLimitCondition limit;
+  limit.initialize("limit", "adaptive_bt/EffortLimitCondition", params({ { "debounce_samples", "3" } }), f.resources);
+  limit.resetForAttempt();
+  f.stream->publish(0.002, 12.0);
+  // Ticking five times on one over-limit reading is one reading, not five.
+  for (int i = 0; i < 5; ++i)
+    EXPECT_TRUE(limit.check(f.context(0.002)).satisfied) << "check " << i;
+  f.stream->publish(0.004, 12.0);
+  EXPECT_TRUE(limit.check(f.context(0.004)).satisfied);
+  EXPECT_TRUE(limit.check(f.context(0.004)).satisfied);
+  f.stream->publish(0.006, 12.0);
+  const ConditionResult third = limit.check(f.context(0.006));
+  EXPECT_FALSE(third.satisfied);
+  EXPECT_THAT(third.reason, HasSubstr("wrist effort 12 Nm > safe limit 10 Nm of low"));
+  EXPECT_FALSE(limit.check(f.context(0.006)).satisfied);  // still violated on the same reading
+}
+
+TEST(EffortLimitCondition, AReadingBelowTheLimitRestartsTheCount)
+{
+  Fixture f;
+  conditions::EffortLimitCondition limit;
+  limit.initialize("limit", "adaptive_bt/EffortLimitCondition", params({ { "debounce_samples", "2" } }), f.resources);
+  f.stream->publish(0.002, 12.0);
+  EXPECT_TRUE(limit.check(f.context(0.002)).satisfied);
+  f.stream->publish(0.004, 5.0);
+  EXPECT_TRUE(limit.check(f.context(0.004)).satisfied);
+  f.stream->publish(0.006, 12.0);
+  EXPECT_TRUE(limit.check(f.context(0.006)).satisfied);
+  f.stream->publish(0.008, 12.0);
+  EXPECT_FALSE(limit.check(f.context(0.008)).satisfied);
+  limit.resetForAttempt();
+  EXPECT_TRUE(limit.check(f.context(0.008)).satisfied);  // a new attempt starts from zero
+}
+
+TEST(EffortLimitCondition, NoDataIsNotSafe)
+{
+  Fixture f;
+  conditions::EffortLimitCondition limit;
+  limit.initialize("limit", "adaptive_bt/EffortLimitCondition", params({ { "stale_after_s", "0.1" } }), f.resources);
+  f.stream->publish(0.0, 1.0);
+  EXPECT_THAT(limit.check(f.context(0.5)).reason, HasSubstr("joint state is stale: 0.5 s old"));
+  f.stream->r.effort_nm = { 0.0, std::nan("") };
+  EXPECT_THAT(limit.check(f.context(0.0)).reason, HasSubstr("'wrist' reports a non-finite effort"));
+  f.stream->r.names = { "elbow", "wrist2" };
+  EXPECT_THAT(limit.check(f.context(0.0)).reason, HasSubstr("'wrist' is missing from the joint state"));
+  f.stream->r.names = { "elbow", "wrist" };
+  f.stream->r.effort_nm = { 0.0 };  // shorter than the names
+  EXPECT_FALSE(limit.check(f.context(0.0)).satisfied);
+  f.stream->r.stamp_s = -1.0;
+  EXPECT_THAT(limit.check(f.context(0.0)).reason, HasSubstr("no joint state received yet"));
+}
+
+TEST(EffortSignatureCondition, CountsEachReadingOnce)
+{
+  Fixture f;
+  conditions::EffortSignatureCondition tight;
+  tight.initialize("tight", "adaptive_bt/EffortSignatureCondition",
+                   params({ { "joint", "wrist" }, { "threshold_nm", "3" }, { "samples", "2" } }), f.resources);
+  f.stream->publish(0.002, 3.5);
+  EXPECT_FALSE(tight.check(f.context(0.002)).satisfied);
+  EXPECT_FALSE(tight.check(f.context(0.002)).satisfied);
+  f.stream->publish(0.004, 3.5);
+  EXPECT_TRUE(tight.check(f.context(0.004)).satisfied);
+  EXPECT_TRUE(tight.check(f.context(0.004)).satisfied);
+}

@@ -1,2 +1,60 @@
+// TreeStateObserver: each node's status by path after a tick.
+
+#include "adaptive_bt/core/tree_state_observer.h"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
-TEST(Placeholder, ToBeWritten) {}
+
+#include "adaptive_bt/core/factory.h"
+#include "adaptive_bt/core/test_leaves.h"
+
+using namespace adaptive_bt;
+
+namespace
+{
+NodeStatus statusOf(const std::vector<TreeStateObserver::NodeState>& states, const std::string& name)
+{
+  for (const auto& s : states)
+    if (s.path.find(name) != std::string::npos)
+      return s.status;
+  ADD_FAILURE() << "no node " << name;
+  return NodeStatus::IDLE;
+}
+
+}  // namespace
+
+TEST(TreeStateObserver, CompletedChildrenKeepTheirStatusUntilTheSnapshot)
+{
+  NodeFactory factory;
+  registerTestLeaves(factory, nullptr);
+  Tree tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence name="seq"><TestAction name="first" script="S"/><TestAction name="second" script="R,S"/>
+      <TestCondition name="never" script="F"/></Sequence></BehaviorTree></root>)");
+  TreeStateObserver observer(tree);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  auto states = observer.takeSnapshot();
+  ASSERT_EQ(states.size(), 4u);
+  EXPECT_EQ(states[0].status, NodeStatus::RUNNING);  // the sequence, parents first
+  EXPECT_EQ(statusOf(states, "first"), NodeStatus::SUCCESS);
+  EXPECT_EQ(statusOf(states, "second"), NodeStatus::RUNNING);
+  EXPECT_EQ(statusOf(states, "never"), NodeStatus::IDLE);
+
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  states = observer.takeSnapshot();
+  EXPECT_EQ(states[0].status, NodeStatus::FAILURE);        // reset to IDLE by the tree, shown as returned
+  EXPECT_EQ(statusOf(states, "first"), NodeStatus::IDLE);  // not ticked: Sequence resumes at its running child
+  EXPECT_EQ(statusOf(states, "second"), NodeStatus::SUCCESS);
+  EXPECT_EQ(statusOf(states, "never"), NodeStatus::FAILURE);
+}
+
+TEST(TreeStateObserver, DetachesWhenDestroyed)
+{
+  NodeFactory factory;
+  registerTestLeaves(factory, nullptr);
+  Tree tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><TestAction name="a" script="S"/></BehaviorTree></root>)");
+  {
+    TreeStateObserver observer(tree);
+  }
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);  // no dangling observer
+}

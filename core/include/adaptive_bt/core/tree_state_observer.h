@@ -22,8 +22,8 @@ class TreeStateObserver : public StatusObserver
 public:
   struct NodeState
   {
-    std::string path;   ///< TreeNode::fullPath()
-    NodeStatus status;  ///< RUNNING as it is now, else the last status set since the last snapshot
+    std::string path;  ///< TreeNode::fullPath()
+    NodeStatus status;
   };
 
   explicit TreeStateObserver(Tree& tree);
@@ -31,8 +31,10 @@ public:
   TreeStateObserver(const TreeStateObserver&) = delete;
   TreeStateObserver& operator=(const TreeStateObserver&) = delete;
 
-  /// Every node in tick order (parents before children) with its status since the last call;
-  /// nodes not ticked since then are IDLE. Starts the next interval.
+  /// Every node in tick order (parents before children): RUNNING nodes as they are; a node that
+  /// completed since the last call with the status it returned, even if its parent has reset
+  /// it to IDLE since; any other node with its current status (as BT.CPP keeps it: a Sequence's
+  /// completed children stay SUCCESS until the Sequence completes). Starts the next interval.
   std::vector<NodeState> takeSnapshot();
 
   void onStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus current) override;
