@@ -533,3 +533,74 @@ TEST(AdaptiveTask, TaskWithoutTaskConditionsCompletesWhenItsStrategySucceeds)
   EXPECT_TRUE(runtime.report("place")->success);
   EXPECT_EQ(runtime.report("place")->counted_attempts, 1);
 }
+
+TEST(AdaptiveTask, RecordsOneSamplePerNewJointReadingNotPerTick)
+{
+  // Three root ticks per control step: each reading is seen three times and sampled once, so
+  // there are never more samples than control steps (one reading each).
+  Harness h;
+  h.runtime->setOptions({ "run", "B", "needle", 1, 0, false });
+  Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
+  NodeStatus status = NodeStatus::RUNNING;
+  int steps = 0;
+  for (; steps < 100000 && status == NodeStatus::RUNNING; ++steps)
+  {
+    h.world->tick++;
+    h.world->step(0.02);
+    h.clock->advance(std::chrono::milliseconds(20));
+    for (int k = 0; k < 3 && status == NodeStatus::RUNNING; ++k)
+      status = tree.tickOnce();
+  }
+  ASSERT_EQ(status, NodeStatus::SUCCESS);
+  size_t samples = 0;
+  for (const auto& a : h.runtime->report("tighten")->attempts)
+    samples += a.sample_count;
+  EXPECT_LE(samples, size_t(steps));
+  // ...and attempts ran during most of them (setup and recovery take the rest).
+  EXPECT_GT(samples, size_t(steps) / 2);
+}
+
+TEST(AdaptiveTask, TheAttemptLoopUsesItsMaxAttemptsPort)
+{
+  // The expanded tree is plain XML: edit the loop's max_attempts and it is what counts.
+  Harness h;
+  const std::string task =
+      valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque, "adaptive_bt/CostMinimizingSelector", 5,
+                R"(<StrategyCondition name="never" type="test/AlwaysViolated" reattempt="counted"/>)");
+  std::string expanded = h.factory->expandToXml(task);
+  const std::string from = "<AttemptLoop task=\"tighten\" max_attempts=\"5\"";
+  ASSERT_NE(expanded.find(from), std::string::npos);
+  expanded.replace(expanded.find(from), from.size(), "<AttemptLoop task=\"tighten\" max_attempts=\"{budget}\"");
+  auto blackboard = Blackboard::create();
+  blackboard->set("budget", 2);
+  Tree tree = h.factory->createTreeFromText(expanded, blackboard);
+  ASSERT_EQ(h.run(tree), NodeStatus::FAILURE);
+  EXPECT_EQ(h.runtime->report("tighten")->counted_attempts, 2);
+  EXPECT_THAT(h.runtime->report("tighten")->exit_reason, HasSubstr("2 counted attempts of 2 allowed"));
+}
+
+TEST(AdaptiveTask, NodesAreBoundToTheirTaskWhenBuilt)
+{
+  Harness h;
+  try
+  {
+    h.factory->createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+        <AttemptLoop task="nowhere"><AlwaysSuccess/></AttemptLoop></BehaviorTree></root>)");
+    FAIL() << "built a node of a task that does not exist";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("adaptive task 'nowhere' is not defined"));
+  }
+  h.factory->createTreeFromText(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
+  try
+  {
+    h.factory->createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+        <CheckCondition task="{which}" condition="valve_tight"/></BehaviorTree></root>)");
+    FAIL() << "a task named through the blackboard";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("port 'task' must be written literally"));
+  }
+}
