@@ -6,14 +6,21 @@
 // one selection as the runtime makes it between attempts (the store open, its summaries in
 // memory); BM_SelectStrategyAfterOpen includes opening the file and loading the summaries,
 // the cost of the first selection of a process.
+//
+// BM_SelectStrategy8Strategies (issue 7): the same 10^6 samples spread over eight strategies of
+// increasing strength and decreasing speed, with two sticky bands and the rise toward tight
+// violating different strategies' limits, so that a selection from s = 6 weighs plans with
+// several switches and strategies that become feasible again after a band.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/selectors/cost_minimizing_selector.h"
@@ -147,6 +154,115 @@ void BM_SelectStrategy(benchmark::State& state)
   state.counters["samples"] = double(store.counts().samples);
 }
 BENCHMARK(BM_SelectStrategy)->Arg(1000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+
+/// Eight strategies k = 0..7 on one valve: strategy k tolerates 8 + 3k Nm on j4 and takes
+/// 3 + k s per attempt of 1.2 rad. The recorded j4 effort rises toward tight (s = 0) and has
+/// sticky bands at s in [4.0, 4.6] (+12 Nm) and [2.4, 2.8] (+8 Nm), so weak strategies are
+/// infeasible in a band and feasible again below it, and each is infeasible from its own point
+/// near tight onward. An attempt whose efforts exceed its strategy's limit is recorded as ended
+/// by an effort limit (the switch cost), the others as finished.
+struct EightStrategyFixture
+{
+  static constexpr int kStrategies = 8;
+  static constexpr int kAttemptsPerSweep = 6;  // 7.2 rad down to 0 in attempts of 1.2 rad
+  std::string path;
+  int64_t last_trial = 0;
+  std::vector<std::shared_ptr<Strategy>> strategies;
+
+  static double j4LimitNm(int k) { return 8.0 + 3.0 * k; }
+  static double j4EffortNm(double state)
+  {
+    double effort = 4.0 + 19.0 * std::exp(-state / 1.5);
+    if (state >= 4.0 && state < 4.6)
+      effort += 12.0;
+    if (state >= 2.4 && state < 2.8)
+      effort += 8.0;
+    return effort;
+  }
+
+  explicit EightStrategyFixture(int64_t samples)
+  {
+    for (int k = 0; k < kStrategies; ++k)
+      strategies.push_back(makeStrategy("s" + std::to_string(k), "30;60;30;" + formatDouble(j4LimitNm(k)) + ";10;10"));
+    path = (fs::temp_directory_path() /
+            ("abt_bench8_" + std::to_string(::getpid()) + "_" + std::to_string(samples) + ".db"))
+               .string();
+    fs::remove(path);
+    SqliteExperienceStore store(path);
+    store.declareTask("tighten", 0.02, { "j1", "j2", "j3", "j4", "j5", "j6" });
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.3);
+    const int64_t attempts = std::max<int64_t>(1, samples / kSamplesPerAttempt);
+    double state = 0.0;
+    int k = 0;
+    for (int64_t a = 0; a < attempts; ++a)
+    {
+      if (a % kAttemptsPerSweep == 0)
+      {
+        k = int((a / kAttemptsPerSweep) % kStrategies);
+        last_trial = store.beginTrial({ "bench", "tighten", "C", "needle", 1, int(a / kAttemptsPerSweep) });
+        state = 1.2 * kAttemptsPerSweep;
+      }
+      AttemptRecord r;
+      r.trial_id = last_trial;
+      r.task = "tighten";
+      r.strategy = strategies[size_t(k)]->name();
+      r.start_state = state;
+      r.end_state = state - 1.2;
+      r.joint_names = { "j1", "j2", "j3", "j4", "j5", "j6" };
+      r.samples.resize(kSamplesPerAttempt);
+      bool exceeded = false;
+      for (int i = 0; i < kSamplesPerAttempt; ++i)
+      {
+        auto& sm = r.samples[size_t(i)];
+        sm.t_s = 0.005 * i;
+        sm.state = state - 1.2 * i / kSamplesPerAttempt;
+        const double j4 = j4EffortNm(sm.state) + noise(rng);
+        exceeded = exceeded || j4 > j4LimitNm(k);
+        sm.effort_nm = { 5 + noise(rng), 15 + noise(rng), 5 + noise(rng), j4, 1, 1 };
+      }
+      r.outcome = exceeded ? AttemptOutcome::CONDITION_FIRED : AttemptOutcome::STRATEGY_FINISHED;
+      r.cause = exceeded ? ReattemptCause::STRATEGY_SWITCH : ReattemptCause::NOT_COUNTED;
+      r.duration_s = exceeded ? 2.0 + 0.5 * k : 3.0 + k;
+      store.recordAttempt(r);
+      state -= 1.2;
+    }
+  }
+  ~EightStrategyFixture() { fs::remove(path), fs::remove(path + "-wal"), fs::remove(path + "-shm"); }
+
+  SelectionRequest request(const ExperienceStore& store) const
+  {
+    SelectionRequest r;
+    r.task = "tighten";
+    r.state.value = 6.0;
+    r.state.goal = 0.0;
+    for (const auto& s : strategies)
+      r.candidates.push_back(s.get());
+    r.store = &store;
+    r.view = { last_trial, true };
+    r.joint_names = { "j1", "j2", "j3", "j4", "j5", "j6" };
+    r.window_lo = -0.3;
+    r.window_hi = 0.3;
+    return r;
+  }
+};
+
+void BM_SelectStrategy8Strategies(benchmark::State& state)
+{
+  static EightStrategyFixture f(state.range(0));
+  SqliteExperienceStore store(f.path);
+  const SelectionRequest req = f.request(store);
+  Selection warm = selector().select(req);  // loads the summaries once, as the first selection does
+  if (!warm.feasible)
+    state.SkipWithError("no feasible strategy in the benchmark data");
+  for (auto _ : state)
+  {
+    Selection s = selector().select(req);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["samples"] = double(store.counts().samples);
+}
+BENCHMARK(BM_SelectStrategy8Strategies)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 
 void BM_SelectStrategyAfterOpen(benchmark::State& state)
 {
