@@ -4,6 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
 #include "adaptive_bt/adaptive_runtime.h"
 #include "adaptive_bt/builtin_plugins.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
@@ -86,6 +91,141 @@ std::shared_ptr<StrategySelector> costSelector(std::map<std::string, std::string
   return s;
 }
 
+/// Records that `strategy` met its wrist limit: `wrist_nm` at states in each band [lo, hi)
+/// (samples 0.01 apart, off the 0.05 bin edges), as one attempt ended by an effort limit
+/// that took `switch_s` (its recorded switch cost; it adds nothing to its progress rate).
+void recordViolations(SqliteExperienceStore& store, int64_t trial, const std::string& strategy,
+                      const std::vector<std::pair<double, double>>& bands, double switch_s, double wrist_nm = 20.0)
+{
+  AttemptRecord a;
+  a.trial_id = trial;
+  a.task = "t";
+  a.strategy = strategy;
+  a.outcome = AttemptOutcome::CONDITION_FIRED;
+  a.cause = ReattemptCause::STRATEGY_SWITCH;
+  a.ended_by = "effort_limit";
+  a.duration_s = switch_s;
+  a.joint_names = { "wrist", "elbow" };
+  for (const auto& [lo, hi] : bands)
+    for (double x = lo + 0.005; x < hi; x += 0.01)
+      a.samples.push_back({ 0.0, x, { wrist_nm, 1.0 } });
+  store.recordAttempt(a);
+}
+
+/// One strategy of a synthetic planning problem: progress rate, switch cost, and the state
+/// bands [lo, hi) (on the 0.05 bin grid) where its wrist limit of 10 Nm was exceeded.
+struct SyntheticStrategy
+{
+  std::string name;
+  double seconds_per_rad = 1.0;
+  double switch_s = 1.0;
+  std::vector<std::pair<double, double>> bands;
+};
+
+/// The cost model of t_est for a task from `state` down to goal 0, written out by brute force:
+/// strategy `index` runs until the first state whose window [x − 0.2, x + 0.2] meets one of its
+/// bands, pays its switch cost there, and the best allowed next strategy continues. With
+/// `allow_revisits` false every strategy in `used` is excluded (all no-revisit plans are
+/// enumerated); with it true a memo keeps the enumeration finite.
+double bruteForcePlan(const std::vector<SyntheticStrategy>& all, size_t index, double state, uint32_t used,
+                      bool allow_revisits, std::map<std::pair<size_t, double>, double>* memo = nullptr)
+{
+  const double eps = 1e-9;
+  const SyntheticStrategy& s = all[index];
+  if (state <= eps)
+    return 0.0;
+  double distance = std::numeric_limits<double>::infinity();
+  for (const auto& [lo, hi] : s.bands)
+    if (lo - 0.2 <= state)
+      distance = std::min(distance, std::max(0.0, state - (hi + 0.2)));
+  if (distance >= state)
+    return state * s.seconds_per_rad;
+  if (distance <= eps)
+    return std::numeric_limits<double>::infinity();
+  const double switch_state = state - distance;
+  if (memo)
+  {
+    auto it = memo->find({ index, state });
+    if (it != memo->end())
+      return it->second;
+  }
+  double rest = std::numeric_limits<double>::infinity();
+  for (size_t j = 0; j < all.size(); ++j)
+    if (j != index && (allow_revisits || !(used & (1u << j))))
+      rest = std::min(rest, bruteForcePlan(all, j, switch_state, used | (1u << j), allow_revisits, memo));
+  const double total = distance * s.seconds_per_rad + s.switch_s + rest;
+  if (memo)
+    (*memo)[{ index, state }] = total;
+  return total;
+}
+
+/// A store holding `strategies`' data in one trial: a finished sweep of [0, 5] at its rate
+/// (so its recorded rate is `seconds_per_rad`) with 1 Nm outside its bands and 20 Nm inside.
+struct SyntheticStore
+{
+  SqliteExperienceStore store { ":memory:" };
+  int64_t trial = 0;
+  std::vector<std::shared_ptr<Strategy>> strategies;
+
+  explicit SyntheticStore(const std::vector<SyntheticStrategy>& all)
+  {
+    store.declareTask("t", 0.05, { "wrist", "elbow" });
+    trial = store.beginTrial({ "r", "t", "C", "d", 0, 0 });
+    for (const auto& s : all)
+    {
+      strategies.push_back(makeStrategy(s.name, { { "joints", "wrist" }, { "effort_limits_nm", "10" } }));
+      AttemptRecord a;
+      a.trial_id = trial;
+      a.task = "t";
+      a.strategy = s.name;
+      a.start_state = 5.0;
+      a.end_state = 0.0;
+      a.outcome = AttemptOutcome::STRATEGY_FINISHED;
+      a.cause = ReattemptCause::NOT_COUNTED;
+      a.duration_s = 5.0 * s.seconds_per_rad;
+      a.joint_names = { "wrist", "elbow" };
+      for (int i = 0; i < 500; ++i)
+      {
+        const double x = 4.995 - 0.01 * i;
+        bool violates = false;
+        for (const auto& [lo, hi] : s.bands)
+          violates = violates || (x >= lo && x < hi);
+        a.samples.push_back({ 0.0, x, { violates ? 20.0 : 1.0, 1.0 } });
+      }
+      store.recordAttempt(a);
+      recordViolations(store, trial, s.name, {}, s.switch_s);
+    }
+  }
+  SelectionRequest request(double state) const
+  {
+    SelectionRequest r;
+    r.task = "t";
+    r.state.value = state;
+    r.state.goal = 0.0;
+    for (const auto& s : strategies)
+      r.candidates.push_back(s.get());
+    r.store = &store;
+    r.view = { trial, true };
+    r.joint_names = { "wrist", "elbow" };
+    r.window_lo = -0.2;
+    r.window_hi = 0.2;
+    return r;
+  }
+};
+
+/// True when no number in the selection (assessments, parameter) is NaN and its texts do not
+/// print one.
+bool hasNoNaN(const Selection& s)
+{
+  if (std::isnan(s.parameter) || s.reason.find("nan") != std::string::npos)
+    return false;
+  for (const auto& a : s.assessments)
+    if (std::isnan(a.t_est_s) || std::isnan(a.parameter) || std::isnan(a.effort_nm) || std::isnan(a.limit_nm) ||
+        a.note.find("nan") != std::string::npos)
+      return false;
+  return true;
+}
+
 }  // namespace
 
 TEST(CostMinimizingSelector, WithoutDataAllAreFeasibleAndNominalTimesDecide)
@@ -158,6 +298,203 @@ TEST(CostMinimizingSelector, NoFeasibleStrategyExplainsEachLimit)
   EXPECT_FALSE(s.feasible);
   EXPECT_THAT(s.reason, HasSubstr("low: wrist reached 50 Nm > safe 10 Nm"));
   EXPECT_THAT(s.reason, HasSubstr("high: wrist reached 50 Nm > safe 30 Nm"));
+}
+
+TEST(CostMinimizingSelector, EstimateNeverRevisitsAStrategyAlreadyOnThePlan)
+{
+  // From s = 3 to 0, window ±0.2. Fast a (1 s/rad) meets a band at [2.0, 2.3), so it stops at
+  // 2.5; b (10 s/rad) meets one at [1.0, 1.2) and stops at 1.4, where a would be feasible
+  // again; c (100 s/rad) has no data. a→b→a would take 0.5 + 2 + 11 + 3 + 1.4 = 17.9 s, but a
+  // plan uses each strategy once: a→b→c is 0.5 + 2 + 11 + 3 + 140 = 156.5 s (a→c: 252.5 s).
+  Fixture f;
+  auto a = makeStrategy("a", { { "joints", "wrist" },
+                               { "effort_limits_nm", "10" },
+                               { "nominal_attempt_duration_s", "1" },
+                               { "nominal_progress_per_attempt", "1" } });
+  auto b = makeStrategy("b", { { "joints", "wrist" },
+                               { "effort_limits_nm", "10" },
+                               { "nominal_attempt_duration_s", "10" },
+                               { "nominal_progress_per_attempt", "1" } });
+  auto c = makeStrategy("c", { { "joints", "wrist" },
+                               { "effort_limits_nm", "10" },
+                               { "nominal_attempt_duration_s", "100" },
+                               { "nominal_progress_per_attempt", "1" } });
+  recordViolations(f.store, f.trial, "a", { { 2.0, 2.3 } }, 2.0);
+  recordViolations(f.store, f.trial, "b", { { 1.0, 1.2 } }, 3.0);
+  SelectionRequest r = f.request(3.0);
+  r.candidates = { a.get(), b.get(), c.get() };
+  const Selection s = costSelector()->select(r);
+  ASSERT_EQ(s.assessments.size(), 3u);
+  EXPECT_NEAR(s.assessments[0].t_est_s, 156.5, 1e-6);
+  // b first: 1.6 rad to 1.4 (16 s), its switch (3 s), then a finishes 1.4 rad: 20.4 s.
+  EXPECT_NEAR(s.assessments[1].t_est_s, 20.4, 1e-6);
+  EXPECT_NEAR(s.assessments[2].t_est_s, 300.0, 1e-6);
+  EXPECT_EQ(s.strategy, "b");
+}
+
+TEST(CostMinimizingSelector, EightStrategyEstimatesEqualTheBestNoRevisitPlanByBruteForce)
+{
+  // Random bands, rates and switch costs for eight strategies; every t_est must equal the best
+  // of all plans that use each strategy at most once, enumerated in full. The problems are made
+  // so that revisiting would often pay off (a weak fast strategy is stopped by a band and is
+  // feasible again below it), which is what tells the exact estimate from one that revisits.
+  std::mt19937 rng(20240607);
+  std::uniform_real_distribution<double> rate(1.0, 20.0);
+  std::uniform_real_distribution<double> switch_cost(0.5, 5.0);
+  std::uniform_int_distribution<int> band_count(0, 2);
+  std::uniform_int_distribution<int> band_start_bin(0, 99);  // bins of 0.05 in [0, 5)
+  std::uniform_int_distribution<int> band_bins(1, 10);
+  std::uniform_int_distribution<int> start_bin(50, 97);
+  int problems_where_revisiting_pays = 0;
+  int finite_estimates = 0;
+  for (int problem = 0; problem < 40; ++problem)
+  {
+    std::vector<SyntheticStrategy> all(8);
+    for (size_t k = 0; k < all.size(); ++k)
+    {
+      all[k].name = "s" + std::to_string(k);
+      all[k].seconds_per_rad = rate(rng);
+      all[k].switch_s = switch_cost(rng);
+      for (int n = band_count(rng); n > 0; --n)
+      {
+        const int lo = band_start_bin(rng);
+        all[k].bands.emplace_back(0.05 * lo, 0.05 * std::min(100, lo + band_bins(rng)));
+      }
+    }
+    // The strongest-looking strategy is slow and never limited, so some plan always finishes.
+    all[7].bands.clear();
+    all[7].seconds_per_rad = 50.0;
+    SyntheticStore data(all);
+    const double start = 0.05 * start_bin(rng) + 0.013;  // off the bin grid
+    const Selection s = costSelector()->select(data.request(start));
+    ASSERT_EQ(s.assessments.size(), all.size());
+    bool revisiting_pays = false;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < all.size(); ++k)
+    {
+      SCOPED_TRACE("problem " + std::to_string(problem) + ", strategy " + all[k].name);
+      const double no_revisit = bruteForcePlan(all, k, start, 1u << k, false);
+      std::map<std::pair<size_t, double>, double> memo;
+      const double with_revisits = bruteForcePlan(all, k, start, 1u << k, true, &memo);
+      revisiting_pays = revisiting_pays || with_revisits < no_revisit - 1e-6;
+      const StrategyAssessment& a = s.assessments[k];
+      if (std::isinf(no_revisit) && !a.feasible)
+        continue;  // infeasible at the start state
+      ASSERT_TRUE(a.feasible);
+      ASSERT_TRUE(std::isfinite(no_revisit)) << "s7 can always take over";
+      EXPECT_NEAR(a.t_est_s, no_revisit, 1e-6);
+      best = std::min(best, no_revisit);
+      finite_estimates++;
+    }
+    problems_where_revisiting_pays += revisiting_pays ? 1 : 0;
+    ASSERT_TRUE(s.feasible);
+    EXPECT_NEAR(s.assessments[size_t(s.strategy[1] - '0')].t_est_s, best, 1e-6);
+  }
+  EXPECT_GE(problems_where_revisiting_pays, 5);
+  EXPECT_GE(finite_estimates, 200);
+}
+
+TEST(CostMinimizingSelector, AContinuousStrategyWithoutAFinishingPlanIsEstimatedAtItsSpeed)
+{
+  // One continuous strategy at speed 0.5 (α = 0.02 per Nm, 25 Nm heavier) meets a recorded
+  // limit at [1.0, 1.2) on the way from 3 to 0 and nothing can take over: the estimate ignores
+  // the limit, but still runs at its speed, 2 s/rad / 0.5 over 3 rad.
+  Fixture f;
+  auto move = makeStrategy("move", { { "joints", "wrist" },
+                                     { "effort_limits_nm", "10" },
+                                     { "nominal_attempt_duration_s", "4" },
+                                     { "nominal_progress_per_attempt", "2" },
+                                     { "parameter_min", "0.2" },
+                                     { "parameter_max", "1.0" } });
+  recordViolations(f.store, f.trial, "move", { { 1.0, 1.2 } }, 3.0);
+  SelectionRequest r = f.request(3.0);
+  r.candidates = { move.get() };
+  r.state.effort_change_nm = { 25.0, 0.0 };
+  const Selection s = costSelector({ { "speed_alphas", "0.02" } })->select(r);
+  ASSERT_TRUE(s.feasible);
+  EXPECT_DOUBLE_EQ(s.parameter, 0.5);
+  EXPECT_NEAR(s.assessments[0].t_est_s, 3.0 * 2.0 / 0.5, 1e-9);
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("meets an effort limit before the goal"));
+}
+
+TEST(CostMinimizingSelector, UnknownStateRanksByRateAndRulesOutOnlyByThisTrial)
+{
+  Fixture f;
+  f.recordLowTorqueSpikeNearTight();  // low: 2 s/rad recorded, infeasible below s = 0.6
+  auto sel = costSelector();
+  SelectionRequest r = f.request(0.0);
+  r.state.available = false;
+  r.state.value = std::numeric_limits<double>::quiet_NaN();
+  r.state.goal = std::numeric_limits<double>::quiet_NaN();
+  Selection s = sel->select(r);
+  ASSERT_TRUE(s.feasible);
+  EXPECT_EQ(s.strategy, "low");  // 2 s/rad recorded against 10 s/rad nominal
+  ASSERT_EQ(s.assessments.size(), 2u);
+  for (const auto& a : s.assessments)
+  {
+    EXPECT_TRUE(a.feasible) << a.strategy;
+    EXPECT_EQ(a.samples, 0u) << a.strategy;
+    EXPECT_TRUE(std::isinf(a.t_est_s)) << a.strategy << ": no time to finish without a state";
+    EXPECT_THAT(a.note, HasSubstr("state unknown")) << a.strategy;
+  }
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("2 s per unit of progress (recorded)"));
+  EXPECT_THAT(s.assessments[1].note, HasSubstr("10 s per unit of progress (nominal)"));
+  EXPECT_THAT(s.reason, HasSubstr("state is unknown"));
+  EXPECT_TRUE(hasNoNaN(s));
+
+  // The value is not read: at 0.3 the data would rule low out, but an unavailable state
+  // cannot place the window. Nor is a non-finite value used when `available` is left true.
+  r.state.value = 0.3;
+  r.state.goal = 0.0;
+  EXPECT_EQ(sel->select(r).strategy, "low");
+  r.state.available = true;
+  r.state.value = std::numeric_limits<double>::quiet_NaN();
+  s = sel->select(r);
+  EXPECT_EQ(s.strategy, "low");
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("state unknown"));
+  EXPECT_TRUE(hasNoNaN(s));
+
+  // An attempt ended by an effort limit in this trial rules its strategy out; others do not.
+  r.state.available = false;
+  r.trial_attempts.push_back({ "low", AttemptOutcome::CONDITION_FIRED, ReattemptCause::REGRASP, "pose", 1, 0.5 });
+  EXPECT_EQ(sel->select(r).strategy, "low");
+  r.trial_attempts.push_back(
+      { "low", AttemptOutcome::CONDITION_FIRED, ReattemptCause::STRATEGY_SWITCH, "effort_limit", 1, 0.5 });
+  s = sel->select(r);
+  EXPECT_EQ(s.strategy, "high");
+  EXPECT_FALSE(s.assessments[0].feasible);
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("ruled out in this trial by 'effort_limit'"));
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("state unknown"));
+  r.trial_attempts.push_back(
+      { "high", AttemptOutcome::CONDITION_FIRED, ReattemptCause::STRATEGY_SWITCH, "effort_limit", 1, 0.5 });
+  s = sel->select(r);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_THAT(s.reason, HasSubstr("state is unknown and every strategy was ruled out in this trial"));
+  EXPECT_TRUE(hasNoNaN(s));
+}
+
+TEST(CostMinimizingSelector, UnknownStateRunsAContinuousStrategyAtItsLowestParameter)
+{
+  // Without a state the load is unknown, so the speed that suits it is too: a_L, which is safe
+  // for any load, and its rate at a_L ranks it (2 s/rad / 0.2 = 10 s/rad against 6 s/rad).
+  Fixture f;
+  auto move = makeStrategy("move", { { "nominal_attempt_duration_s", "4" },
+                                     { "nominal_progress_per_attempt", "2" },
+                                     { "parameter_min", "0.2" },
+                                     { "parameter_max", "1.0" } });
+  auto steady =
+      makeStrategy("steady", { { "nominal_attempt_duration_s", "6" }, { "nominal_progress_per_attempt", "1" } });
+  SelectionRequest r = f.request(0.0, 1.0);
+  r.candidates = { move.get(), steady.get() };
+  auto sel = costSelector({ { "speed_alphas", "0.02" } });
+  EXPECT_EQ(sel->select(r).strategy, "move");  // known state, no load: full speed, 2 s/rad
+  r.state.available = false;
+  r.state.value = r.state.goal = std::numeric_limits<double>::quiet_NaN();
+  const Selection s = sel->select(r);
+  EXPECT_EQ(s.strategy, "steady");
+  EXPECT_DOUBLE_EQ(s.assessments[0].parameter, 0.2);
+  EXPECT_THAT(s.assessments[0].note, HasSubstr("10 s per unit of progress (nominal, at the lowest parameter 0.2)"));
+  EXPECT_TRUE(hasNoNaN(s));
 }
 
 TEST(CostMinimizingSelector, SpeedFactorFallsWithObjectWeight)
@@ -241,6 +578,46 @@ TEST(FixedOrderSelector, FirstNotRuledOutInTheTrial)
   bad->initialize("fixed", "adaptive_bt/FixedOrderSelector",
                   ParameterMap(std::map<std::string, std::string> { { "order", "low;medium" } }), ResourceRegistry());
   EXPECT_THROW(bad->select(f.request(1.0)), RuntimeError);
+}
+
+TEST(FixedOrderSelector, AnUnknownStateChangesNothing)
+{
+  // The baseline never reads the state: with a NaN state it selects and explains exactly as
+  // with a known one, in every situation of the trial.
+  Fixture f;
+  f.recordLowTorqueSpikeNearTight();
+  auto sel = std::make_shared<selectors::FixedOrderSelector>();
+  sel->initialize("fixed", "adaptive_bt/FixedOrderSelector", ParameterMap(std::map<std::string, std::string> {}),
+                  ResourceRegistry());
+  SelectionRequest known = f.request(0.3);
+  const std::vector<AttemptSummary> history = {
+    { "low", AttemptOutcome::CONDITION_FIRED, ReattemptCause::REGRASP, "pose", 1, 0.5 },
+    { "low", AttemptOutcome::CONDITION_FIRED, ReattemptCause::STRATEGY_SWITCH, "effort_limit", 1, 0.5 },
+    { "high", AttemptOutcome::CONDITION_FIRED, ReattemptCause::STRATEGY_SWITCH, "effort_limit", 1, 0.5 },
+  };
+  for (size_t n = 0; n <= history.size(); ++n)
+  {
+    SCOPED_TRACE(std::to_string(n) + " earlier attempts");
+    known.trial_attempts.assign(history.begin(), history.begin() + long(n));
+    SelectionRequest unknown = known;
+    unknown.state.available = false;
+    unknown.state.value = unknown.state.goal = std::numeric_limits<double>::quiet_NaN();
+    const Selection a = sel->select(known);
+    const Selection b = sel->select(unknown);
+    EXPECT_EQ(a.feasible, b.feasible);
+    EXPECT_EQ(a.strategy, b.strategy);
+    EXPECT_EQ(a.parameter, b.parameter);
+    EXPECT_EQ(a.reason, b.reason);
+    ASSERT_EQ(a.assessments.size(), b.assessments.size());
+    for (size_t i = 0; i < a.assessments.size(); ++i)
+    {
+      EXPECT_EQ(a.assessments[i].feasible, b.assessments[i].feasible);
+      EXPECT_EQ(a.assessments[i].note, b.assessments[i].note);
+      EXPECT_EQ(a.assessments[i].samples, b.assessments[i].samples);
+    }
+    EXPECT_TRUE(hasNoNaN(b));
+  }
+  EXPECT_EQ(sel->select(known).feasible, false);
 }
 
 TEST(PluginParameters, UnknownAndMalformedParametersAreRejected)

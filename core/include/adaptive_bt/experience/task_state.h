@@ -19,6 +19,9 @@ struct TaskState
   double goal = 0.0;
   /// False when `value` is a default rather than a measurement or a known initial state.
   bool known = true;
+  /// False when the estimator failed this time (threw or gave a non-finite value): value and
+  /// goal are then NaN and must not be used.
+  bool available = true;
   std::vector<double> effort_change_nm;
 
   double remaining() const { return std::fabs(goal - value); }
