@@ -124,7 +124,8 @@ struct SyntheticStrategy
 
 /// The cost model of t_est for a task from `state` down to goal 0, written out by brute force:
 /// strategy `index` runs until the first state whose window [x − 0.2, x + 0.2] meets one of its
-/// bands, pays its switch cost there, and the best allowed next strategy continues. With
+/// bands (x = hi + 0.2 of that band, kept exact so that later comparisons on the grid are
+/// exact), pays its switch cost there, and the best allowed next strategy continues. With
 /// `allow_revisits` false every strategy in `used` is excluded (all no-revisit plans are
 /// enumerated); with it true a memo keeps the enumeration finite.
 double bruteForcePlan(const std::vector<SyntheticStrategy>& all, size_t index, double state, uint32_t used,
@@ -134,15 +135,15 @@ double bruteForcePlan(const std::vector<SyntheticStrategy>& all, size_t index, d
   const SyntheticStrategy& s = all[index];
   if (state <= eps)
     return 0.0;
-  double distance = std::numeric_limits<double>::infinity();
+  double stop = -std::numeric_limits<double>::infinity();
   for (const auto& [lo, hi] : s.bands)
     if (lo - 0.2 <= state)
-      distance = std::min(distance, std::max(0.0, state - (hi + 0.2)));
+      stop = std::max(stop, std::min(state, hi + 0.2));
+  const double distance = state - stop;
   if (distance >= state)
     return state * s.seconds_per_rad;
   if (distance <= eps)
     return std::numeric_limits<double>::infinity();
-  const double switch_state = state - distance;
   if (memo)
   {
     auto it = memo->find({ index, state });
@@ -152,7 +153,7 @@ double bruteForcePlan(const std::vector<SyntheticStrategy>& all, size_t index, d
   double rest = std::numeric_limits<double>::infinity();
   for (size_t j = 0; j < all.size(); ++j)
     if (j != index && (allow_revisits || !(used & (1u << j))))
-      rest = std::min(rest, bruteForcePlan(all, j, switch_state, used | (1u << j), allow_revisits, memo));
+      rest = std::min(rest, bruteForcePlan(all, j, stop, used | (1u << j), allow_revisits, memo));
   const double total = distance * s.seconds_per_rad + s.switch_s + rest;
   if (memo)
     (*memo)[{ index, state }] = total;
@@ -390,6 +391,8 @@ TEST(CostMinimizingSelector, EightStrategyEstimatesEqualTheBestNoRevisitPlanByBr
     ASSERT_TRUE(s.feasible);
     EXPECT_NEAR(s.assessments[size_t(s.strategy[1] - '0')].t_est_s, best, 1e-6);
   }
+  RecordProperty("problems_where_revisiting_pays", problems_where_revisiting_pays);
+  RecordProperty("finite_estimates", finite_estimates);
   EXPECT_GE(problems_where_revisiting_pays, 5);
   EXPECT_GE(finite_estimates, 200);
 }

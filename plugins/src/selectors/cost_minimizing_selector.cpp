@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
+
+#include "adaptive_bt/selectors/ruled_out_in_trial.h"
 
 namespace adaptive_bt::selectors
 {
@@ -10,6 +14,8 @@ namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
+/// A plan's set of used strategies is a 64-bit mask.
+constexpr size_t kMaxPlannedCandidates = 64;
 
 /// Index of each of the strategy's limited joints in the request's joint order (-1: absent).
 std::vector<std::pair<int, double>> limitIndices(const SelectionRequest& req, const Strategy& s)
@@ -23,47 +29,105 @@ std::vector<std::pair<int, double>> limitIndices(const SelectionRequest& req, co
   return out;
 }
 
-/// Bins whose recorded efforts exceed a limit of `s`.
-std::vector<EffortBin> violatingBins(const SelectionRequest& req, const Strategy& s, double lo, double hi)
+bool exceedsALimit(const EffortBin& bin, const std::vector<std::pair<int, double>>& limits)
 {
-  std::vector<EffortBin> out;
-  if (!req.store)
-    return out;
-  const auto limits = limitIndices(req, s);
-  for (auto& bin : req.store->effortProfile(req.view, req.task, s.name(), lo, hi))
+  for (const auto& [idx, limit] : limits)
+    if (idx >= 0 && size_t(idx) < bin.max_abs_effort_nm.size() && bin.max_abs_effort_nm[size_t(idx)] > limit)
+      return true;
+  return false;
+}
+
+StrategyProgress recordedProgress(const SelectionRequest& req, const Strategy& s)
+{
+  return req.store ? req.store->progress(req.view, req.task, s.name()) : StrategyProgress();
+}
+
+bool hasRecordedRate(const StrategyProgress& p)
+{
+  return p.productive_attempts > 0 && p.productive_progress > kEps;
+}
+
+double secondsPerProgressFrom(const StrategyProgress& p, const Strategy& s)
+{
+  if (hasRecordedRate(p))
+    return p.productive_duration_s / p.productive_progress;
+  return s.nominal().attempt_duration_s / s.nominal().progress_per_attempt;
+}
+
+double switchCostFrom(const StrategyProgress& p, const Strategy& s)
+{
+  return p.switch_attempts > 0 ? p.switch_duration_s / p.switch_attempts : s.nominal().overhead_s;
+}
+
+bool stateIsKnown(const TaskState& state)
+{
+  return state.available && std::isfinite(state.value) && std::isfinite(state.goal);
+}
+
+/// A closed interval of progress, the distance from the start state toward the goal.
+struct ProgressInterval
+{
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// What a strategy started at one state of X does.
+struct Step
+{
+  enum class Kind
   {
-    for (const auto& [idx, limit] : limits)
-      if (idx >= 0 && size_t(idx) < bin.max_abs_effort_nm.size() && bin.max_abs_effort_nm[size_t(idx)] > limit)
-      {
-        out.push_back(std::move(bin));
-        break;
-      }
+    FINISHES,    ///< reaches the goal
+    SWITCHES,    ///< stops at `next` and pays its switch
+    INFEASIBLE,  ///< the data rules it out right where it would start
+  };
+  Kind kind = Kind::INFEASIBLE;
+  double seconds = kInf;  ///< running time, plus the switch cost when it switches
+  size_t next = 0;        ///< SWITCHES: the state of X where it stops
+};
+
+/// What one selection plans on (see the header for why these tables are enough).
+struct PlanTables
+{
+  std::vector<double> states;                              ///< X, as progress, ascending; [0] = 0
+  std::vector<std::vector<Step>> steps;                    ///< [candidate][state of X]
+  std::vector<uint64_t> live;                              ///< [state]: feasible at it or a later one
+  std::vector<std::unordered_map<uint64_t, double>> memo;  ///< [state]: used ∩ live -> best rest
+};
+
+/// The fastest way to finish from switch state `state` with strategies not in `used`.
+double bestContinuation(PlanTables& t, size_t state, uint64_t used)
+{
+  // A used strategy that cannot start here or later cannot change the answer: dropping it
+  // from the key is what keeps the memo small (polynomial without sticky bands).
+  used &= t.live[state];
+  auto& memo = t.memo[state];
+  if (auto it = memo.find(used); it != memo.end())
+    return it->second;
+  double best = kInf;
+  for (size_t j = 0; j < t.steps.size(); ++j)
+  {
+    if (used & (uint64_t(1) << j))
+      continue;
+    const Step& step = t.steps[j][state];
+    if (step.kind == Step::Kind::FINISHES)
+      best = std::min(best, step.seconds);
+    else if (step.kind == Step::Kind::SWITCHES)  // next > state: the recursion moves forward only
+      best = std::min(best, step.seconds + bestContinuation(t, step.next, used | (uint64_t(1) << j)));
   }
-  return out;
+  memo.emplace(used, best);
+  return best;
 }
 
 }  // namespace
 
 double CostMinimizingSelector::secondsPerProgress(const SelectionRequest& req, const Strategy& s)
 {
-  if (req.store)
-  {
-    const StrategyProgress p = req.store->progress(req.view, req.task, s.name());
-    if (p.productive_attempts > 0 && p.productive_progress > kEps)
-      return p.productive_duration_s / p.productive_progress;
-  }
-  return s.nominal().attempt_duration_s / s.nominal().progress_per_attempt;
+  return secondsPerProgressFrom(recordedProgress(req, s), s);
 }
 
 double CostMinimizingSelector::switchCost(const SelectionRequest& req, const Strategy& s)
 {
-  if (req.store)
-  {
-    const StrategyProgress p = req.store->progress(req.view, req.task, s.name());
-    if (p.switch_attempts > 0)
-      return p.switch_duration_s / p.switch_attempts;
-  }
-  return s.nominal().overhead_s;
+  return switchCostFrom(recordedProgress(req, s), s);
 }
 
 double CostMinimizingSelector::speedFactor(const ParameterRange& range, const std::vector<double>& alphas,
@@ -122,77 +186,185 @@ StrategyAssessment CostMinimizingSelector::assess(const SelectionRequest& req, c
   return a;
 }
 
-double CostMinimizingSelector::timeToFinish(const SelectionRequest& req, size_t index, double state, int depth) const
+std::vector<double> CostMinimizingSelector::timesToFinish(const SelectionRequest& req) const
 {
-  const Strategy& s = *req.candidates[index];
+  const size_t n = req.candidates.size();
+  if (n > kMaxPlannedCandidates)
+    throw RuntimeError(describe() + ": task '" + req.task + "' has " + std::to_string(n) +
+                       " strategies; the time-to-finish planner handles at most " +
+                       std::to_string(kMaxPlannedCandidates));
+  const double start = req.state.value;
   const double goal = req.state.goal;
-  const double remaining = std::fabs(goal - state);
-  if (remaining <= kEps)
-    return 0.0;
-  const double dir = goal >= state ? 1.0 : -1.0;
-  double spp = secondsPerProgress(req, s);
-  if (s.parameterRange().continuous)
-    spp /= speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);
+  const double total = std::fabs(goal - start);
+  const bool increasing = goal >= start;
+  const double path_lo = std::min(start, goal) + req.window_lo;
+  const double path_hi = std::max(start, goal) + req.window_hi;
 
-  // The first state x on the path where a recorded violation lies in x's window: a bin
-  // [lo, hi) is in the window of x when x ∈ [lo − s_U, hi − s_L].
-  const double path_lo = std::min(state, goal) + req.window_lo;
-  const double path_hi = std::max(state, goal) + req.window_hi;
-  double hit_distance = kInf;
-  for (const auto& bin : violatingBins(req, s, path_lo, path_hi))
+  // Per strategy, once: its rate, its switch cost, and the merged progress intervals where a
+  // recorded violation lies in the window. A bin [lo, hi) is in the window of x when
+  // x ∈ [lo − s_U, hi − s_L].
+  std::vector<double> rate(n);
+  std::vector<double> switch_s(n);
+  std::vector<std::vector<ProgressInterval>> blocked(n);
+  for (size_t i = 0; i < n; ++i)
   {
-    const double x_lo = bin.state_lo - req.window_hi;
-    const double x_hi = bin.state_hi - req.window_lo;
-    double d;
-    if (dir > 0)
+    const Strategy& s = *req.candidates[i];
+    const StrategyProgress progress = recordedProgress(req, s);
+    rate[i] = secondsPerProgressFrom(progress, s);
+    if (s.parameterRange().continuous)
+      rate[i] /= speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);
+    switch_s[i] = switchCostFrom(progress, s);
+    if (!req.store)
+      continue;
+    const auto limits = limitIndices(req, s);
+    std::vector<ProgressInterval> intervals;
+    for (const auto& bin : req.store->effortProfile(req.view, req.task, s.name(), path_lo, path_hi))
     {
-      if (x_hi < state)
+      if (!exceedsALimit(bin, limits))
         continue;
-      d = std::max(0.0, x_lo - state);
+      const double x_lo = bin.state_lo - req.window_hi;
+      const double x_hi = bin.state_hi - req.window_lo;
+      const ProgressInterval p = increasing ? ProgressInterval { x_lo - start, x_hi - start }
+                                            : ProgressInterval { start - x_hi, start - x_lo };
+      if (p.hi >= 0.0)  // not wholly behind the start
+        intervals.push_back(p);
+    }
+    std::sort(intervals.begin(), intervals.end(),
+              [](const ProgressInterval& a, const ProgressInterval& b) { return a.lo < b.lo; });
+    for (const auto& p : intervals)
+      if (!blocked[i].empty() && p.lo <= blocked[i].back().hi)
+        blocked[i].back().hi = std::max(blocked[i].back().hi, p.hi);
+      else
+        blocked[i].push_back(p);
+  }
+
+  // X: the start and every place a strategy can stop short of the goal.
+  PlanTables t;
+  t.states.push_back(0.0);
+  for (const auto& intervals : blocked)
+    for (const auto& p : intervals)
+      if (p.lo > 0.0 && p.lo < total)
+        t.states.push_back(p.lo);
+  std::sort(t.states.begin(), t.states.end());
+  t.states.erase(std::unique(t.states.begin(), t.states.end()), t.states.end());
+  const size_t m = t.states.size();
+
+  t.steps.assign(n, std::vector<Step>(m));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < m; ++k)
+    {
+      Step& step = t.steps[i][k];
+      const double here = t.states[k];
+      const double remaining = total - here;
+      if (remaining <= kEps)
+      {
+        step = { Step::Kind::FINISHES, 0.0, 0 };
+        continue;
+      }
+      // Merged intervals are disjoint and sorted, so their ends ascend too: the first one
+      // that does not end behind `here` is where this strategy stops.
+      auto hit = std::partition_point(blocked[i].begin(), blocked[i].end(),
+                                      [&](const ProgressInterval& p) { return p.hi < here; });
+      const double distance = hit == blocked[i].end() ? kInf : std::max(0.0, hit->lo - here);
+      if (distance >= remaining)
+        step = { Step::Kind::FINISHES, remaining * rate[i], 0 };
+      else if (distance <= kEps)
+        step = { Step::Kind::INFEASIBLE, kInf, 0 };
+      else  // here < hit->lo < total, so hit->lo is a state of X
+        step = { Step::Kind::SWITCHES, distance * rate[i] + switch_s[i],
+                 size_t(std::lower_bound(t.states.begin(), t.states.end(), hit->lo) - t.states.begin()) };
+    }
+
+  t.live.assign(m + 1, 0);
+  for (size_t k = m; k-- > 0;)
+  {
+    t.live[k] = t.live[k + 1];
+    for (size_t i = 0; i < n; ++i)
+      if (t.steps[i][k].kind != Step::Kind::INFEASIBLE)
+        t.live[k] |= uint64_t(1) << i;
+  }
+  t.memo.resize(m);
+
+  std::vector<double> out(n, kInf);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Step& first = t.steps[i][0];
+    if (first.kind == Step::Kind::FINISHES)
+      out[i] = first.seconds;
+    else if (first.kind == Step::Kind::SWITCHES)
+      out[i] = first.seconds + bestContinuation(t, first.next, uint64_t(1) << i);
+  }
+  return out;
+}
+
+Selection CostMinimizingSelector::selectWithUnknownState(const SelectionRequest& req) const
+{
+  Selection sel;
+  double best_rate = kInf;
+  for (const Strategy* s : req.candidates)
+  {
+    StrategyAssessment a;
+    a.strategy = s->name();
+    const StrategyProgress progress = recordedProgress(req, *s);
+    double rate = secondsPerProgressFrom(progress, *s);
+    std::string basis = hasRecordedRate(progress) ? "recorded" : "nominal";
+    if (s->parameterRange().continuous)
+    {
+      a.parameter = s->parameterRange().low;
+      rate /= a.parameter;
+      basis += ", at the lowest parameter " + formatRounded(a.parameter);
+    }
+    if (const AttemptSummary* prev = ruledOutInTrialBy(req, s->name()))
+    {
+      a.feasible = false;
+      a.note = "state unknown; ruled out in this trial by '" + prev->ended_by + "'";
     }
     else
     {
-      if (x_lo > state)
-        continue;
-      d = std::max(0.0, state - x_hi);
+      a.note = "state unknown: ranked by " + formatRounded(rate) + " s per unit of progress (" + basis + ")";
+      if (rate < best_rate)
+      {
+        best_rate = rate;
+        sel.feasible = true;
+        sel.strategy = s->name();
+        sel.parameter = a.parameter;
+      }
     }
-    hit_distance = std::min(hit_distance, d);
+    sel.assessments.push_back(std::move(a));
   }
-  if (hit_distance >= remaining)
-    return remaining * spp;
-  if (hit_distance <= kEps || depth + 1 >= int(req.candidates.size()))
-  {
-    if (hit_distance <= kEps)
-      return kInf;
-  }
-  const double switch_at = state + dir * hit_distance;
-  double rest = kInf;
-  if (depth + 1 < int(req.candidates.size()))
-    for (size_t j = 0; j < req.candidates.size(); ++j)
-      if (j != index)
-        rest = std::min(rest, timeToFinish(req, j, switch_at, depth + 1));
-  return hit_distance * spp + switchCost(req, s) + rest;
+  sel.reason = sel.feasible
+                   ? "the task state is unknown: '" + sel.strategy + "' has the fewest seconds per unit of " +
+                         "progress (" + formatRounded(best_rate) + ") among the strategies not ruled out in this trial"
+                   : "the task state is unknown and every strategy was ruled out in this trial by a "
+                     "strategy_switch condition";
+  return sel;
 }
 
 Selection CostMinimizingSelector::onSelect(const SelectionRequest& req)
 {
+  if (!stateIsKnown(req.state))
+    return selectWithUnknownState(req);
+  const std::vector<double> t_est = timesToFinish(req);
   Selection sel;
   double best = kInf;
   for (size_t i = 0; i < req.candidates.size(); ++i)
   {
     const Strategy& s = *req.candidates[i];
     StrategyAssessment a = assess(req, s);
+    double speed = 1.0;
     if (s.parameterRange().continuous)
-      a.parameter = speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);
+      a.parameter = speed = speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);
     if (a.feasible)
     {
-      a.t_est_s = timeToFinish(req, i, req.state.value, 0);
+      a.t_est_s = t_est[i];
       if (!std::isfinite(a.t_est_s))
       {
-        // Feasible here, but the data says it becomes infeasible at once and nothing else can
-        // take over; still the only way forward.
-        a.t_est_s = std::fabs(req.state.goal - req.state.value) * secondsPerProgress(req, s);
-        a.note = "becomes infeasible right away; no other strategy can continue";
+        // Feasible here, but no plan reaches the goal under the data; it is still a way
+        // forward, estimated without the limits ahead.
+        a.t_est_s = req.state.remaining() * secondsPerProgress(req, s) / speed;
+        a.note =
+            "every plan that starts with it (each strategy used once) meets an effort limit before the goal; "
+            "estimated as if it finished alone";
       }
       if (a.t_est_s < best)
       {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "adaptive_bt/selectors/ruled_out_in_trial.h"
+
 namespace adaptive_bt::selectors
 {
 void FixedOrderSelector::onInitialize(const ParameterMap& params, const ResourceRegistry&)
@@ -34,14 +36,11 @@ Selection FixedOrderSelector::onSelect(const SelectionRequest& req)
     StrategyAssessment a;
     a.strategy = s->name();
     a.parameter = s->parameterRange().continuous ? s->parameterRange().low : 0.0;
-    for (const auto& prev : req.trial_attempts)
-      if (prev.strategy == s->name() && prev.outcome == AttemptOutcome::CONDITION_FIRED &&
-          prev.cause == ReattemptCause::STRATEGY_SWITCH)
-      {
-        a.feasible = false;
-        a.note = "ruled out in this trial by '" + prev.ended_by + "'";
-        break;
-      }
+    if (const AttemptSummary* prev = ruledOutInTrialBy(req, s->name()))
+    {
+      a.feasible = false;
+      a.note = "ruled out in this trial by '" + prev->ended_by + "'";
+    }
     if (a.feasible && !sel.feasible)
     {
       sel.feasible = true;
