@@ -44,6 +44,37 @@ std::shared_ptr<Strategy> makeStrategy(const std::string& name, const std::strin
   return s;
 }
 
+/// A store file of its own for one fixture (removed by removeStoreFiles()).
+std::string freshStorePath(const std::string& tag, int64_t samples)
+{
+  const std::string path = (fs::temp_directory_path() / ("abt_bench" + tag + "_" + std::to_string(::getpid()) + "_" +
+                                                         std::to_string(samples) + ".db"))
+                               .string();
+  fs::remove(path);
+  return path;
+}
+
+void removeStoreFiles(const std::string& path)
+{
+  fs::remove(path), fs::remove(path + "-wal"), fs::remove(path + "-shm");
+}
+
+/// The selection the runtime makes between attempts of the tightening task, at s = 6.
+SelectionRequest tighteningRequest(const ExperienceStore& store, int64_t trial, std::vector<const Strategy*> candidates)
+{
+  SelectionRequest r;
+  r.task = "tighten";
+  r.state.value = 6.0;
+  r.state.goal = 0.0;
+  r.candidates = std::move(candidates);
+  r.store = &store;
+  r.view = { trial, true };
+  r.joint_names = { "j1", "j2", "j3", "j4", "j5", "j6" };
+  r.window_lo = -0.3;
+  r.window_hi = 0.3;
+  return r;
+}
+
 struct StoreFixture
 {
   std::string path;
@@ -53,10 +84,7 @@ struct StoreFixture
 
   explicit StoreFixture(int64_t samples)
   {
-    path = (fs::temp_directory_path() /
-            ("abt_bench_" + std::to_string(::getpid()) + "_" + std::to_string(samples) + ".db"))
-               .string();
-    fs::remove(path);
+    path = freshStorePath("", samples);
     SqliteExperienceStore store(path);
     store.declareTask("tighten", 0.02, { "j1", "j2", "j3", "j4", "j5", "j6" });
     std::mt19937 rng(1);
@@ -95,21 +123,11 @@ struct StoreFixture
       state -= 1.2;
     }
   }
-  ~StoreFixture() { fs::remove(path), fs::remove(path + "-wal"), fs::remove(path + "-shm"); }
+  ~StoreFixture() { removeStoreFiles(path); }
 
   SelectionRequest request(const ExperienceStore& store) const
   {
-    SelectionRequest r;
-    r.task = "tighten";
-    r.state.value = 6.0;
-    r.state.goal = 0.0;
-    r.candidates = { low.get(), high.get() };
-    r.store = &store;
-    r.view = { last_trial, true };
-    r.joint_names = { "j1", "j2", "j3", "j4", "j5", "j6" };
-    r.window_lo = -0.3;
-    r.window_hi = 0.3;
-    return r;
+    return tighteningRequest(store, last_trial, { low.get(), high.get() });
   }
 };
 
@@ -138,9 +156,10 @@ selectors::CostMinimizingSelector& selector()
   return *s;
 }
 
-void BM_SelectStrategy(benchmark::State& state)
+/// One selection per iteration on `f`'s store, open and with its summaries in memory.
+template <class Fixture>
+void measureSelections(benchmark::State& state, const Fixture& f)
 {
-  StoreFixture& f = fixture(state.range(0));
   SqliteExperienceStore store(f.path);
   const SelectionRequest req = f.request(store);
   Selection warm = selector().select(req);  // loads the summaries once, as the first selection does
@@ -152,6 +171,11 @@ void BM_SelectStrategy(benchmark::State& state)
     benchmark::DoNotOptimize(s);
   }
   state.counters["samples"] = double(store.counts().samples);
+}
+
+void BM_SelectStrategy(benchmark::State& state)
+{
+  measureSelections(state, fixture(state.range(0)));
 }
 BENCHMARK(BM_SelectStrategy)->Arg(1000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 
@@ -184,10 +208,7 @@ struct EightStrategyFixture
   {
     for (int k = 0; k < kStrategies; ++k)
       strategies.push_back(makeStrategy("s" + std::to_string(k), "30;60;30;" + formatDouble(j4LimitNm(k)) + ";10;10"));
-    path = (fs::temp_directory_path() /
-            ("abt_bench8_" + std::to_string(::getpid()) + "_" + std::to_string(samples) + ".db"))
-               .string();
-    fs::remove(path);
+    path = freshStorePath("8", samples);
     SqliteExperienceStore store(path);
     store.declareTask("tighten", 0.02, { "j1", "j2", "j3", "j4", "j5", "j6" });
     std::mt19937 rng(7);
@@ -228,39 +249,21 @@ struct EightStrategyFixture
       state -= 1.2;
     }
   }
-  ~EightStrategyFixture() { fs::remove(path), fs::remove(path + "-wal"), fs::remove(path + "-shm"); }
+  ~EightStrategyFixture() { removeStoreFiles(path); }
 
   SelectionRequest request(const ExperienceStore& store) const
   {
-    SelectionRequest r;
-    r.task = "tighten";
-    r.state.value = 6.0;
-    r.state.goal = 0.0;
+    std::vector<const Strategy*> candidates;
     for (const auto& s : strategies)
-      r.candidates.push_back(s.get());
-    r.store = &store;
-    r.view = { last_trial, true };
-    r.joint_names = { "j1", "j2", "j3", "j4", "j5", "j6" };
-    r.window_lo = -0.3;
-    r.window_hi = 0.3;
-    return r;
+      candidates.push_back(s.get());
+    return tighteningRequest(store, last_trial, std::move(candidates));
   }
 };
 
 void BM_SelectStrategy8Strategies(benchmark::State& state)
 {
-  static EightStrategyFixture f(state.range(0));
-  SqliteExperienceStore store(f.path);
-  const SelectionRequest req = f.request(store);
-  Selection warm = selector().select(req);  // loads the summaries once, as the first selection does
-  if (!warm.feasible)
-    state.SkipWithError("no feasible strategy in the benchmark data");
-  for (auto _ : state)
-  {
-    Selection s = selector().select(req);
-    benchmark::DoNotOptimize(s);
-  }
-  state.counters["samples"] = double(store.counts().samples);
+  static const EightStrategyFixture f(state.range(0));
+  measureSelections(state, f);
 }
 BENCHMARK(BM_SelectStrategy8Strategies)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 
@@ -296,7 +299,7 @@ void BM_RecordAttempt1000Samples(benchmark::State& state)
     for (auto _ : state)
       store.recordAttempt(r);
   }
-  fs::remove(path), fs::remove(path + "-wal"), fs::remove(path + "-shm");
+  removeStoreFiles(path);
 }
 BENCHMARK(BM_RecordAttempt1000Samples)->Unit(benchmark::kMillisecond);
 

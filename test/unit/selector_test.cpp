@@ -29,6 +29,40 @@ std::shared_ptr<Strategy> makeStrategy(const std::string& name, std::map<std::st
   return s;
 }
 
+/// A strategy limited to 10 Nm on the wrist, nominally `seconds_per_rad`, with `extra` parameters.
+std::shared_ptr<Strategy> wristStrategy(const std::string& name, double seconds_per_rad,
+                                        std::map<std::string, std::string> extra = {})
+{
+  extra["joints"] = "wrist";
+  extra["effort_limits_nm"] = "10";
+  extra["nominal_attempt_duration_s"] = formatDouble(seconds_per_rad);
+  extra["nominal_progress_per_attempt"] = "1";
+  return makeStrategy(name, extra);
+}
+
+/// A selection of task "t" (joints wrist, elbow; window ±0.2) from `state` toward `goal`.
+SelectionRequest taskRequest(const ExperienceStore& store, int64_t trial, double state, double goal,
+                             std::vector<const Strategy*> candidates)
+{
+  SelectionRequest r;
+  r.task = "t";
+  r.state.value = state;
+  r.state.goal = goal;
+  r.candidates = std::move(candidates);
+  r.store = &store;
+  r.view = { trial, true };
+  r.joint_names = { "wrist", "elbow" };
+  r.window_lo = -0.2;
+  r.window_hi = 0.2;
+  return r;
+}
+
+/// A continuous strategy of speeds [0.2, 1], nominally 2 s/rad at full speed.
+std::shared_ptr<Strategy> continuousMove()
+{
+  return wristStrategy("move", 2.0, { { "parameter_min", "0.2" }, { "parameter_max", "1.0" } });
+}
+
 struct Fixture
 {
   SqliteExperienceStore store { ":memory:" };
@@ -70,17 +104,7 @@ struct Fixture
   }
   SelectionRequest request(double s, double goal = 0.0)
   {
-    SelectionRequest r;
-    r.task = "t";
-    r.state.value = s;
-    r.state.goal = goal;
-    r.candidates = { low.get(), high.get() };
-    r.store = &store;
-    r.view = { trial, true };
-    r.joint_names = { "wrist", "elbow" };
-    r.window_lo = -0.2;
-    r.window_hi = 0.2;
-    return r;
+    return taskRequest(store, trial, s, goal, { low.get(), high.get() });
   }
 };
 
@@ -174,7 +198,7 @@ struct SyntheticStore
     trial = store.beginTrial({ "r", "t", "C", "d", 0, 0 });
     for (const auto& s : all)
     {
-      strategies.push_back(makeStrategy(s.name, { { "joints", "wrist" }, { "effort_limits_nm", "10" } }));
+      strategies.push_back(wristStrategy(s.name, s.seconds_per_rad));
       AttemptRecord a;
       a.trial_id = trial;
       a.task = "t";
@@ -199,18 +223,10 @@ struct SyntheticStore
   }
   SelectionRequest request(double state) const
   {
-    SelectionRequest r;
-    r.task = "t";
-    r.state.value = state;
-    r.state.goal = 0.0;
+    std::vector<const Strategy*> candidates;
     for (const auto& s : strategies)
-      r.candidates.push_back(s.get());
-    r.store = &store;
-    r.view = { trial, true };
-    r.joint_names = { "wrist", "elbow" };
-    r.window_lo = -0.2;
-    r.window_hi = 0.2;
-    return r;
+      candidates.push_back(s.get());
+    return taskRequest(store, trial, state, 0.0, std::move(candidates));
   }
 };
 
@@ -308,18 +324,9 @@ TEST(CostMinimizingSelector, EstimateNeverRevisitsAStrategyAlreadyOnThePlan)
   // again; c (100 s/rad) has no data. a→b→a would take 0.5 + 2 + 11 + 3 + 1.4 = 17.9 s, but a
   // plan uses each strategy once: a→b→c is 0.5 + 2 + 11 + 3 + 140 = 156.5 s (a→c: 252.5 s).
   Fixture f;
-  auto a = makeStrategy("a", { { "joints", "wrist" },
-                               { "effort_limits_nm", "10" },
-                               { "nominal_attempt_duration_s", "1" },
-                               { "nominal_progress_per_attempt", "1" } });
-  auto b = makeStrategy("b", { { "joints", "wrist" },
-                               { "effort_limits_nm", "10" },
-                               { "nominal_attempt_duration_s", "10" },
-                               { "nominal_progress_per_attempt", "1" } });
-  auto c = makeStrategy("c", { { "joints", "wrist" },
-                               { "effort_limits_nm", "10" },
-                               { "nominal_attempt_duration_s", "100" },
-                               { "nominal_progress_per_attempt", "1" } });
+  auto a = wristStrategy("a", 1.0);
+  auto b = wristStrategy("b", 10.0);
+  auto c = wristStrategy("c", 100.0);
   recordViolations(f.store, f.trial, "a", { { 2.0, 2.3 } }, 2.0);
   recordViolations(f.store, f.trial, "b", { { 1.0, 1.2 } }, 3.0);
   SelectionRequest r = f.request(3.0);
@@ -403,12 +410,7 @@ TEST(CostMinimizingSelector, AContinuousStrategyWithoutAFinishingPlanIsEstimated
   // limit at [1.0, 1.2) on the way from 3 to 0 and nothing can take over: the estimate ignores
   // the limit, but still runs at its speed, 2 s/rad / 0.5 over 3 rad.
   Fixture f;
-  auto move = makeStrategy("move", { { "joints", "wrist" },
-                                     { "effort_limits_nm", "10" },
-                                     { "nominal_attempt_duration_s", "4" },
-                                     { "nominal_progress_per_attempt", "2" },
-                                     { "parameter_min", "0.2" },
-                                     { "parameter_max", "1.0" } });
+  auto move = continuousMove();
   recordViolations(f.store, f.trial, "move", { { 1.0, 1.2 } }, 3.0);
   SelectionRequest r = f.request(3.0);
   r.candidates = { move.get() };
@@ -481,12 +483,8 @@ TEST(CostMinimizingSelector, UnknownStateRunsAContinuousStrategyAtItsLowestParam
   // Without a state the load is unknown, so the speed that suits it is too: a_L, which is safe
   // for any load, and its rate at a_L ranks it (2 s/rad / 0.2 = 10 s/rad against 6 s/rad).
   Fixture f;
-  auto move = makeStrategy("move", { { "nominal_attempt_duration_s", "4" },
-                                     { "nominal_progress_per_attempt", "2" },
-                                     { "parameter_min", "0.2" },
-                                     { "parameter_max", "1.0" } });
-  auto steady =
-      makeStrategy("steady", { { "nominal_attempt_duration_s", "6" }, { "nominal_progress_per_attempt", "1" } });
+  auto move = continuousMove();
+  auto steady = wristStrategy("steady", 6.0);
   SelectionRequest r = f.request(0.0, 1.0);
   r.candidates = { move.get(), steady.get() };
   auto sel = costSelector({ { "speed_alphas", "0.02" } });
