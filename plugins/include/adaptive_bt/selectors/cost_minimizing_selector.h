@@ -31,8 +31,8 @@ namespace adaptive_bt::selectors
 ///   violating bins become the closed intervals of states whose window meets them.
 /// - Switch states are not arbitrary: a strategy started at x stops at the near end of its
 ///   first interval ahead of x. So every state a plan reaches is s or the near end of one
-///   interval: a finite set X, |X| <= 1 + the number of violating bins. For each strategy and
-///   each state of X the stop (or the goal) is found once, by binary search.
+///   interval: a finite set X, |X| <= 1 + the violating bins of all strategies together. For
+///   each strategy and each state of X the stop (or the goal) is found once, by binary search.
 /// - Progress toward the goal is strictly monotone, so the (strategy, state) graph has no
 ///   cycles and the recursion needs no depth limit.
 /// - The no-revisit constraint is on the plan's set of strategies, so an exact memo must be
@@ -50,7 +50,8 @@ namespace adaptive_bt::selectors
 /// - With r > 0 revisiting can pay off (a fast strategy stopped by a band could finish after a
 ///   stronger one has passed it), and this estimate does not plan it. The selector itself does
 ///   not read the path: asked again at that state, it may choose the fast strategy again, so
-///   there t_est is an upper bound of what its own later choices achieve.
+///   there t_est is an upper bound of what its own later choices achieve (at each switch state
+///   the rest of the plan is one of the plans it then weighs).
 ///
 /// Unknown state (`!state.available`, or a value or goal that is not finite: the estimator
 /// failed this time). The window cannot be placed, so recorded efforts rule no strategy in or
@@ -64,7 +65,8 @@ namespace adaptive_bt::selectors
 ///   nominal; continuous ones at a_L) is chosen: whatever the remaining distance d, d times
 ///   that rate is its time without switches, so the ranking holds for every state;
 /// - every assessment has samples 0, t_est_s infinite (no time to finish without a state), and
-///   a note that the state is unknown with the rate it was ranked by.
+///   a note that the state is unknown, with the rate it was ranked by or the attempt that ruled
+///   it out.
 ///
 /// Parameters:
 /// \code
