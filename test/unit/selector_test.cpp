@@ -276,6 +276,32 @@ TEST(CostMinimizingSelector, RecordedEffortsInTheWindowMakeAStrategyInfeasible)
   EXPECT_EQ(sel->select(f.request(0.65)).assessments[0].feasible, true);
 }
 
+TEST(CostMinimizingSelector, TheWindowSeesWhatTheStoresWindowQueryReturns)
+{
+  // The selector reads each strategy's bins once over the whole path and picks the window's
+  // bins out of them: the samples and the verdict must be those of a query of the window.
+  Fixture f;
+  f.recordLowTorqueSpikeNearTight();
+  auto sel = costSelector();
+  int infeasible = 0;
+  for (double s = 0.0; s < 3.3; s += 0.013)
+  {
+    const Selection selection = sel->select(f.request(s));
+    const StrategyAssessment& low = selection.assessments[0];
+    uint64_t samples = 0;
+    bool violates = false;
+    for (const auto& bin : f.store.effortProfile(f.request(s).view, "t", "low", s - 0.2, s + 0.2))
+    {
+      samples += bin.samples;
+      violates = violates || bin.max_abs_effort_nm[0] > 10.0;
+    }
+    EXPECT_EQ(low.samples, samples) << "s = " << s;
+    EXPECT_EQ(low.feasible, !violates) << "s = " << s;
+    infeasible += violates ? 1 : 0;
+  }
+  EXPECT_GT(infeasible, 10);
+}
+
 TEST(CostMinimizingSelector, TimeEstimateIncludesTheSwitchTheDataPredicts)
 {
   Fixture f;

@@ -149,7 +149,8 @@ void CostMinimizingSelector::onInitialize(const ParameterMap& params, const Reso
       throw RuntimeError(describe() + ": speed_alphas must all be >= 0");
 }
 
-StrategyAssessment CostMinimizingSelector::assess(const SelectionRequest& req, const Strategy& s) const
+StrategyAssessment CostMinimizingSelector::assess(const SelectionRequest& req, const Strategy& s,
+                                                  const std::vector<EffortBin>& path_bins) const
 {
   StrategyAssessment a;
   a.strategy = s.name();
@@ -162,8 +163,10 @@ StrategyAssessment CostMinimizingSelector::assess(const SelectionRequest& req, c
   const double hi = req.state.value + req.window_hi;
   const auto limits = limitIndices(req, s);
   double worst_ratio = 0.0;
-  for (const auto& bin : req.store->effortProfile(req.view, req.task, s.name(), lo, hi))
+  for (const auto& bin : path_bins)
   {
+    if (bin.state_lo > hi || bin.state_hi <= lo)  // not overlapping the window [lo, hi]
+      continue;
     a.samples += bin.samples;
     for (size_t k = 0; k < limits.size(); ++k)
     {
@@ -186,7 +189,8 @@ StrategyAssessment CostMinimizingSelector::assess(const SelectionRequest& req, c
   return a;
 }
 
-std::vector<double> CostMinimizingSelector::timesToFinish(const SelectionRequest& req) const
+std::vector<double> CostMinimizingSelector::timesToFinish(const SelectionRequest& req,
+                                                          const std::vector<std::vector<EffortBin>>& path_bins) const
 {
   const size_t n = req.candidates.size();
   if (n > kMaxPlannedCandidates)
@@ -197,8 +201,6 @@ std::vector<double> CostMinimizingSelector::timesToFinish(const SelectionRequest
   const double goal = req.state.goal;
   const double total = std::fabs(goal - start);
   const bool increasing = goal >= start;
-  const double path_lo = std::min(start, goal) + req.window_lo;
-  const double path_hi = std::max(start, goal) + req.window_hi;
 
   // Per strategy, once: its rate, its switch cost, and the merged progress intervals where a
   // recorded violation lies in the window. A bin [lo, hi) is in the window of x when
@@ -214,11 +216,9 @@ std::vector<double> CostMinimizingSelector::timesToFinish(const SelectionRequest
     if (s.parameterRange().continuous)
       rate[i] /= speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);
     switch_s[i] = switchCostFrom(progress, s);
-    if (!req.store)
-      continue;
     const auto limits = limitIndices(req, s);
     std::vector<ProgressInterval> intervals;
-    for (const auto& bin : req.store->effortProfile(req.view, req.task, s.name(), path_lo, path_hi))
+    for (const auto& bin : path_bins[i])
     {
       if (!exceedsALimit(bin, limits))
         continue;
@@ -344,13 +344,22 @@ Selection CostMinimizingSelector::onSelect(const SelectionRequest& req)
 {
   if (!stateIsKnown(req.state))
     return selectWithUnknownState(req);
-  const std::vector<double> t_est = timesToFinish(req);
+  // One read of each strategy's bins over the whole path serves its window and its plans.
+  std::vector<std::vector<EffortBin>> path_bins(req.candidates.size());
+  if (req.store)
+  {
+    const double path_lo = std::min(req.state.value, req.state.goal) + req.window_lo;
+    const double path_hi = std::max(req.state.value, req.state.goal) + req.window_hi;
+    for (size_t i = 0; i < req.candidates.size(); ++i)
+      path_bins[i] = req.store->effortProfile(req.view, req.task, req.candidates[i]->name(), path_lo, path_hi);
+  }
+  const std::vector<double> t_est = timesToFinish(req, path_bins);
   Selection sel;
   double best = kInf;
   for (size_t i = 0; i < req.candidates.size(); ++i)
   {
     const Strategy& s = *req.candidates[i];
-    StrategyAssessment a = assess(req, s);
+    StrategyAssessment a = assess(req, s, path_bins[i]);
     double speed = 1.0;
     if (s.parameterRange().continuous)
       a.parameter = speed = speedFactor(s.parameterRange(), alphas_, req.state.effort_change_nm);

@@ -27,8 +27,8 @@ namespace adaptive_bt::selectors
 ///
 /// How t_est is computed and what it costs, for n candidates and B state bins on the path:
 /// - Each strategy's bins over the whole path are read once per selection (one effortProfile
-///   query over the path, one over the window for A_safe, one progress query), and its
-///   violating bins become the closed intervals of states whose window meets them.
+///   query, whose bins overlapping the window also decide A_safe, and one progress query), and
+///   its violating bins become the closed intervals of states whose window meets them.
 /// - Switch states are not arbitrary: a strategy started at x stops at the near end of its
 ///   first interval ahead of x. So every state a plan reaches is s or the near end of one
 ///   interval: a finite set X, |X| <= 1 + the violating bins of all strategies together. For
@@ -88,9 +88,13 @@ protected:
   Selection onSelect(const SelectionRequest& request) override;
 
 private:
-  StrategyAssessment assess(const SelectionRequest& request, const Strategy& strategy) const;
-  /// t_est of every candidate (infinite where no plan reaches the goal), as described above.
-  std::vector<double> timesToFinish(const SelectionRequest& request) const;
+  /// A_safe from the bins (over the whole path) that overlap the window.
+  StrategyAssessment assess(const SelectionRequest& request, const Strategy& strategy,
+                            const std::vector<EffortBin>& path_bins) const;
+  /// t_est of every candidate (infinite where no plan reaches the goal), as described above,
+  /// from each candidate's bins over the whole path.
+  std::vector<double> timesToFinish(const SelectionRequest& request,
+                                    const std::vector<std::vector<EffortBin>>& path_bins) const;
   Selection selectWithUnknownState(const SelectionRequest& request) const;
 
   std::vector<double> alphas_;
