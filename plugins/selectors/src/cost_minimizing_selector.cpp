@@ -6,6 +6,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "adaptive_bt/joint_index_map.h"
 #include "adaptive_bt/selectors/ruled_out_in_trial.h"
 
 namespace adaptive_bt::selectors
@@ -20,12 +21,14 @@ constexpr size_t kMaxPlannedCandidates = 64;
 /// Index of each of the strategy's limited joints in the request's joint order (-1: absent).
 std::vector<std::pair<int, double>> limitIndices(const SelectionRequest& req, const Strategy& s)
 {
-  std::vector<std::pair<int, double>> out;
+  std::vector<std::string> joints;
   for (const auto& lim : s.effortLimits())
-  {
-    auto it = std::find(req.joint_names.begin(), req.joint_names.end(), lim.joint);
-    out.emplace_back(it == req.joint_names.end() ? -1 : int(it - req.joint_names.begin()), lim.limit_nm);
-  }
+    joints.push_back(lim.joint);
+  JointIndexMap map(std::move(joints));
+  const std::vector<int>& index = map.indicesIn(req.joint_names);
+  std::vector<std::pair<int, double>> out;
+  for (size_t k = 0; k < index.size(); ++k)
+    out.emplace_back(index[k], s.effortLimits()[k].limit_nm);
   return out;
 }
 

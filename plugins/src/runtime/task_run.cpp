@@ -295,11 +295,10 @@ void TaskRun::startAttempt(double now_s, int strategy_index, double parameter, c
       condition_fired_ = true;
       end_now_ = true;
     }
+    std::vector<std::string> limited;
     for (const auto& lim : current_limits_)
-    {
-      auto it = std::find(d.joint_names.begin(), d.joint_names.end(), lim.joint);
-      current_limit_slots_.push_back(it == d.joint_names.end() ? -1 : int(it - d.joint_names.begin()));
-    }
+      limited.push_back(lim.joint);
+    current_limit_slots_ = JointIndexMap(std::move(limited)).indicesIn(d.joint_names);
   }
   for (const auto& c : bound_conditions_)
   {
