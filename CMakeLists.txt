@@ -295,6 +295,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_cli_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli)
 
+  # The include rules of docs/architecture.md.
+  add_test(NAME layering_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/layering_test.sh
+                                      ${CMAKE_CURRENT_SOURCE_DIR})
+
   add_test(NAME adaptive_cli_test
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/adaptive_cli_test.sh ${CMAKE_BINARY_DIR}/bin
             ${CMAKE_CURRENT_SOURCE_DIR})

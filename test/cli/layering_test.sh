@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The include rules of docs/architecture.md, checked on the sources: each library may include
+# only what sits below it. usage: layering_test.sh SOURCE_DIR
+set -u
+SRC=$1
+failures=0
+
+# forbid NAME DIRS -- REGEX: no file under DIRS may include a header matching REGEX.
+forbid() {
+  local name=$1 regex=$2
+  shift 2
+  local hits
+  hits=$(cd "$SRC" && grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($regex)" "$@" --include='*.h' --include='*.cpp' 2>/dev/null)
+  if [ -n "$hits" ]; then
+    echo "FAIL $name:"; echo "$hits" | head -10
+    failures=$((failures+1))
+  fi
+}
+
+ROS='ros/|pluginlib/|nodelet/|actionlib/|tf2|sensor_msgs/|std_msgs/|geometry_msgs/|rosgraph_msgs/|adaptive_bt/[A-Z][A-Za-z]*(Action|Goal|Result|Feedback)?\.h'
+SHIPPED='adaptive_bt/(selectors|estimators|conditions|strategies)/|adaptive_bt/test_leaves_library\.h|adaptive_bt/shipped_plugins\.h'
+
+forbid "core is ROS-free and stands alone" "$ROS|adaptive_bt/(sim|lockstep|runtime|selectors|estimators|conditions|strategies)/|adaptive_bt/(adaptive_runtime|strategy|condition|plugin_base|plugin_catalog|robot_resources)\.h" core
+forbid "the simulator is ROS-free and knows nothing of the plugin API" "$ROS|adaptive_bt/(core|experience|lockstep|runtime)/|adaptive_bt/[a-z_]+\.h" sim/include sim/src
+forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/include
+forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/src/runtime
+forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
+forbid "the lockstep host names no shipped plugin and no ROS" "$ROS|$SHIPPED" sim/lockstep
+forbid "the loader stands on the API" "$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/loader
+
+echo "layering_test: $failures rule(s) broken"
+[ "$failures" = 0 ]
