@@ -311,6 +311,12 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins/build_package.sh
               ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins ${ABT_TEST_PLUGINS_BUILD} ${CATKIN_DEVEL_PREFIX})
     set_tests_properties(build_test_plugin_package PROPERTIES FIXTURES_SETUP test_plugins TIMEOUT 600)
+    # The same package against an install of adaptive_bt: the installed headers suffice, and it
+    # links the API's libraries only.
+    add_test(NAME build_test_plugin_package_installed
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins/build_against_install.sh
+              ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plugins ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test_plugins_installed)
+    set_tests_properties(build_test_plugin_package_installed PROPERTIES TIMEOUT 600)
 
     catkin_add_gtest(plugin_loading_test test/unit/plugin_loading_test.cpp)
     target_link_libraries(plugin_loading_test adaptive_bt_runtime adaptive_bt_plugin_loader tinyxml2::tinyxml2
