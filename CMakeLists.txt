@@ -25,8 +25,8 @@ find_package(yaml-cpp REQUIRED)
 
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
-    sensor_msgs std_msgs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
-  add_message_files(FILES JointTrajectoryPoint.msg)
+    sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
+  add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg)
   add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action)
   generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
   catkin_package(
@@ -230,6 +230,18 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     add_dependencies(hardware_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_nodelet.test PROPERTIES
       ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+
+    # The hardware nodelet on ScriptedHardware (test/test_plugins): backend faults, and goals
+    # that finish before their goal callback has accepted them.
+    foreach(hw_case faults acceptance)
+      add_rostest_gtest(hardware_${hw_case}_rostest test/integration/hardware_${hw_case}.test
+        test/integration/hardware_${hw_case}_rostest.cpp)
+      target_include_directories(hardware_${hw_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+      target_link_libraries(hardware_${hw_case}_rostest ${catkin_LIBRARIES} GTest::gtest)
+      add_dependencies(hardware_${hw_case}_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+      set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_${hw_case}.test PROPERTIES
+        FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}" TIMEOUT 300)
+    endforeach()
 
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)

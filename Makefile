@@ -24,7 +24,7 @@ DEB_PACKAGES := \
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools libactionlib-dev libactionlib-msgs-dev \
   python3-actionlib-msgs libsensor-msgs-dev libstd-msgs-dev libgeometry-msgs-dev \
   libtf2-ros-dev libtf2-eigen-dev ros-message-generation ros-std-msgs ros-actionlib-msgs \
-  ros-geometry-msgs ros-sensor-msgs ros-rosgraph-msgs \
+  ros-geometry-msgs ros-sensor-msgs ros-rosgraph-msgs libstd-srvs-dev ros-std-srvs python3-std-srvs \
   libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev clang-format util-linux

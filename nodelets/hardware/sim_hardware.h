@@ -28,6 +28,7 @@ public:
   bool isGrasping() const override { return sim_->graspKind() != sim::Simulator::GraspKind::NONE; }
   double gripperPosition() const override { return sim_->gripperAngle(); }
   double navigateTo(double x_m, double y_m, double yaw_rad) override;
+  void stopNavigation() override { sim_->base().stopWalking(); }
   bool isNavigating() const override { return sim_->base().isWalking(); }
   std::vector<NamedFrame> frames() const override;
 

@@ -17,65 +17,58 @@
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
 #include "adaptive_bt/GripperCommandAction.h"
 #include "adaptive_bt/NavigateBaseAction.h"
+#include "hardware_test_helpers.h"
 
 namespace
 {
 using Client = actionlib::SimpleActionClient<adaptive_bt::ExecuteJointTrajectoryAction>;
+using abt_test::waitFor;
 
-std::mutex g_mutex;
-sensor_msgs::JointState g_last;
-int g_joint_states = 0;
-double g_clock_s = -1.0;
+std::unique_ptr<abt_test::LatestMessage<sensor_msgs::JointState>> g_joint_states;
+std::unique_ptr<abt_test::LatestMessage<rosgraph_msgs::Clock>> g_clock;
 std::atomic<bool> g_heartbeat { true };
-
-void jointCb(const sensor_msgs::JointState::ConstPtr& m)
-{
-  std::lock_guard<std::mutex> l(g_mutex);
-  g_last = *m;
-  ++g_joint_states;
-}
-void clockCb(const rosgraph_msgs::Clock::ConstPtr& m)
-{
-  std::lock_guard<std::mutex> l(g_mutex);
-  g_clock_s = m->clock.toSec();
-}
 
 sensor_msgs::JointState last()
 {
-  std::lock_guard<std::mutex> l(g_mutex);
-  return g_last;
-}
-
-bool waitFor(const std::function<bool()>& pred, double wall_s)
-{
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
-  while (ros::WallTime::now() < end)
-  {
-    if (pred())
-      return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return pred();
+  return g_joint_states->last();
 }
 
 adaptive_bt::ExecuteJointTrajectoryGoal moveJoint1(double delta_rad, double seconds)
 {
-  const auto js = last();
-  adaptive_bt::ExecuteJointTrajectoryGoal goal;
-  goal.joint_names = { "joint1", "joint2", "joint3", "joint4", "joint5", "joint6" };
-  adaptive_bt::JointTrajectoryPoint p;
-  p.positions.assign(js.position.begin(), js.position.begin() + 6);
-  p.positions[0] += delta_rad;
-  p.time_from_start = ros::Duration(seconds);
-  goal.points.push_back(p);
-  return goal;
+  return abt_test::moveJoint1(last(), delta_rad, seconds);
+}
+
+/// The base's planar pose in the world from tf (NaN when there is none yet).
+struct PlanarPose
+{
+  double x_m = std::nan(""), y_m = std::nan(""), yaw_rad = std::nan("");
+};
+PlanarPose basePose(tf2_ros::Buffer& buffer)
+{
+  PlanarPose pose;
+  try
+  {
+    const auto t = buffer.lookupTransform("world", "base", ros::Time(0)).transform;
+    pose.x_m = t.translation.x;
+    pose.y_m = t.translation.y;
+    const auto& q = t.rotation;
+    pose.yaw_rad = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  }
+  catch (const tf2::TransformException&)
+  {
+  }
+  return pose;
+}
+double baseX(tf2_ros::Buffer& buffer)
+{
+  return basePose(buffer).x_m;
 }
 
 }  // namespace
 
 TEST(HardwareNodelet, JointStatesClockAndTf)
 {
-  ASSERT_TRUE(waitFor([] { return g_joint_states > 20; }, 20.0)) << "no joint states";
+  ASSERT_TRUE(waitFor([] { return g_joint_states->count() > 20; }, 20.0)) << "no joint states";
   const auto js = last();
   ASSERT_EQ(js.name.size(), 7u);
   EXPECT_EQ(js.name[0], "joint1");
@@ -84,19 +77,9 @@ TEST(HardwareNodelet, JointStatesClockAndTf)
   EXPECT_GT(std::fabs(js.effort[1]), 1.0);  // joint2 holds the arm against gravity
   EXPECT_GT(js.header.stamp.toSec(), 0.0);
 
-  double c0;
-  {
-    std::lock_guard<std::mutex> l(g_mutex);
-    c0 = g_clock_s;
-  }
-  ASSERT_GE(c0, 0.0) << "no /clock";
-  EXPECT_TRUE(waitFor(
-      [c0]
-      {
-        std::lock_guard<std::mutex> l(g_mutex);
-        return g_clock_s > c0 + 0.5;
-      },
-      5.0));
+  ASSERT_GT(g_clock->count(), 0) << "no /clock";
+  const double c0 = g_clock->last().clock.toSec();
+  EXPECT_TRUE(waitFor([c0] { return g_clock->last().clock.toSec() > c0 + 0.5; }, 5.0));
 
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
@@ -112,7 +95,7 @@ TEST(HardwareNodelet, TrajectoryRoundTripPreemptionAndBadGoals)
 {
   Client client("arm/execute_trajectory", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(20.0)));
-  ASSERT_TRUE(waitFor([] { return g_joint_states > 0; }, 10.0));
+  ASSERT_TRUE(waitFor([] { return g_joint_states->count() > 0; }, 10.0));
 
   // Round trip.
   const double j1 = last().position[0];
@@ -202,13 +185,57 @@ TEST(HardwareNodelet, GripperAndBaseActions)
   EXPECT_NEAR(base.getResult()->duration, 0.3 / 0.3, 1e-6);  // 0.3 m at 0.3 m/s
 }
 
+// Cancelling a navigation goal stops the base where it is (issue 7); a newer goal replaces the
+// running one, which ends PREEMPTED instead of staying ACTIVE.
+TEST(HardwareNodelet, CancellingNavigationStopsTheBase)
+{
+  actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction> base("base/navigate", true);
+  ASSERT_TRUE(base.waitForServer(ros::Duration(20.0)));
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  ASSERT_TRUE(waitFor([&] { return std::isfinite(baseX(buffer)); }, 10.0)) << "no world->base transform";
+  const PlanarPose start = basePose(buffer);
+  const double x0 = start.x_m;
+
+  adaptive_bt::NavigateBaseGoal far;
+  far.x = x0 + 3.0;  // 10 s at 0.3 m/s
+  far.y = start.y_m;
+  far.yaw = start.yaw_rad;
+  base.sendGoal(far);
+  ASSERT_TRUE(waitFor([&] { return baseX(buffer) > x0 + 0.05; }, 5.0)) << "the base did not start walking";
+  base.cancelGoal();
+  ASSERT_TRUE(base.waitForResult(ros::Duration(5.0)));
+  EXPECT_EQ(base.getState(), actionlib::SimpleClientGoalState::PREEMPTED) << base.getState().getText();
+  EXPECT_FALSE(base.getResult()->arrived);
+  ros::Duration(0.2).sleep();  // tf is broadcast at 100 Hz
+  const double stopped = baseX(buffer);
+  ros::Duration(1.0).sleep();
+  EXPECT_NEAR(baseX(buffer), stopped, 1e-3) << "the base kept walking after its goal was cancelled";
+  EXPECT_LT(stopped, x0 + 1.5);
+
+  // A newer goal replaces the walking one: the first ends PREEMPTED, the second arrives.
+  actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction> other("base/navigate", true);
+  ASSERT_TRUE(other.waitForServer(ros::Duration(20.0)));
+  base.sendGoal(far);
+  ros::Duration(0.3).sleep();
+  adaptive_bt::NavigateBaseGoal back = far;
+  back.x = stopped;
+  other.sendGoal(back);
+  ASSERT_TRUE(base.waitForResult(ros::Duration(5.0))) << "the replaced goal stayed " << base.getState().toString();
+  EXPECT_EQ(base.getState(), actionlib::SimpleClientGoalState::PREEMPTED) << base.getState().getText();
+  ASSERT_TRUE(other.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(other.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << other.getState().getText();
+  ros::Duration(0.2).sleep();
+  EXPECT_NEAR(baseX(buffer), stopped, 1e-3);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "hardware_rostest");
   ros::NodeHandle nh;
-  ros::Subscriber js = nh.subscribe("joint_states", 10, jointCb);
-  ros::Subscriber clock = nh.subscribe("/clock", 10, clockCb);
+  g_joint_states = std::make_unique<abt_test::LatestMessage<sensor_msgs::JointState>>(nh, "joint_states");
+  g_clock = std::make_unique<abt_test::LatestMessage<rosgraph_msgs::Clock>>(nh, "/clock");
   ros::Publisher heartbeat = nh.advertise<std_msgs::Empty>("heartbeat", 10);
   ros::AsyncSpinner spinner(2);
   spinner.start();
@@ -226,5 +253,8 @@ int main(int argc, char** argv)
   const int rc = RUN_ALL_TESTS();
   stop = true;
   beat.join();
+  spinner.stop();
+  g_joint_states.reset();
+  g_clock.reset();
   return rc;
 }

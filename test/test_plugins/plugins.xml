@@ -8,4 +8,7 @@
   <class name="adaptive_bt_test_plugins/AfterNChecksCondition" type="adaptive_bt_test_plugins::AfterNChecksCondition" base_class_type="adaptive_bt::Condition">
     <description>A task condition satisfied from its n-th check on.</description>
   </class>
+  <class name="adaptive_bt_test_plugins/ScriptedHardware" type="adaptive_bt_test_plugins::ScriptedHardware" base_class_type="adaptive_bt::Hardware">
+    <description>A kinematic robot for the hardware nodelet's tests whose calls throw on demand.</description>
+  </class>
 </library>

@@ -67,6 +67,8 @@ public:
 
   /// Starts walking the base to (x, y, yaw); returns the expected duration in seconds.
   virtual double navigateTo(double x_m, double y_m, double yaw_rad) = 0;
+  /// Stops the base where it is (a cancelled navigation goal).
+  virtual void stopNavigation() = 0;
   virtual bool isNavigating() const = 0;
 
   /// Frames to broadcast: the base in the world, the arm links, the tool, the camera and the

@@ -40,6 +40,8 @@ public:
   /// Starts walking to `goal` (planar: x, y, yaw); returns the duration in seconds.
   double walkTo(const Eigen::Isometry3d& goal);
   bool isWalking() const { return walking_; }
+  /// Ends a walk where the base is now (the gait's own stopping distance is not modelled).
+  void stopWalking() { walking_ = false; }
   /// Advances a walk by dt.
   void step(double dt_s);
 
