@@ -176,6 +176,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(sim_test test/unit/sim_test.cpp)
   target_link_libraries(sim_test adaptive_bt_sim)
 
+  # The hardware nodelet's goal hand-over (header-only, ROS-free).
+  abt_add_unit_test(goal_slot_test test/unit/goal_slot_test.cpp)
+  target_include_directories(goal_slot_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/hardware)
+
   # The adaptive layer (ROS-free).
   abt_add_unit_test(experience_store_test test/unit/experience_store_test.cpp)
   target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)

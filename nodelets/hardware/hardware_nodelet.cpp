@@ -10,22 +10,31 @@
 //   tf_rate_hz: 100                     at most 100
 //   heartbeat_timeout_s: 0.5            the arm stops when the executor's heartbeat
 //   require_heartbeat: true             (std_msgs/Empty on `heartbeat`) stops arriving
+// Fault latch (private): `~fault` (adaptive_bt/HardwareFault, latched) and `~reset`
+// (std_srvs/Trigger); see docs/sim.md.
 //
-// Threading: the control loop owns the hardware; action and heartbeat callbacks (manager
-// threads) hand it commands under `mutex_`. Goal handles are only touched without `mutex_`
-// held, because actionlib may call our callbacks with its own lock held.
+// Threading: the control loop owns the hardware; action, heartbeat and reset callbacks
+// (manager threads) call into it and hand it goals under `mutex_`, so the backend is never
+// called twice at once (hardware.h states the contract). Goal handles are never touched with
+// `mutex_` held, not even compared: every ServerGoalHandle method (operator== and getGoalID()
+// included) takes actionlib's server lock, and actionlib takes that lock in the threads that
+// call our callbacks, so holding `mutex_` while waiting for it risks a lock-order deadlock.
+// Goals are therefore named by their id inside the lock, and what the handles get is collected
+// in an Outbox and sent after the lock is released.
 #include <actionlib/server/action_server.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Empty.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <pluginlib/class_list_macros.hpp>
@@ -34,11 +43,35 @@
 
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
 #include "adaptive_bt/GripperCommandAction.h"
+#include "adaptive_bt/HardwareFault.h"
 #include "adaptive_bt/NavigateBaseAction.h"
+#include "backend_error.h"
+#include "goal_slot.h"
 #include "sim_hardware.h"
 
 namespace adaptive_bt::nodelets
 {
+namespace
+{
+// What a refused or cancelled goal's result says: only the arm's result has an error code and
+// string; the gripper's and the base's carry the reason in the goal status text alone.
+void describeEnding(adaptive_bt::ExecuteJointTrajectoryResult& result, int32_t code, const std::string& text)
+{
+  result.error_code = code;
+  result.error_string = text;
+}
+void describeEnding(adaptive_bt::GripperCommandResult&, int32_t, const std::string&) {}
+void describeEnding(adaptive_bt::NavigateBaseResult&, int32_t, const std::string&) {}
+
+template <class Result>
+Result endingResult(int32_t code, const std::string& text)
+{
+  Result result;
+  describeEnding(result, code, text);
+  return result;
+}
+}  // namespace
+
 class HardwareNodelet : public nodelet::Nodelet
 {
 public:
@@ -53,6 +86,59 @@ private:
   using TrajectoryServer = actionlib::ActionServer<adaptive_bt::ExecuteJointTrajectoryAction>;
   using GripperServer = actionlib::ActionServer<adaptive_bt::GripperCommandAction>;
   using NavigateServer = actionlib::ActionServer<adaptive_bt::NavigateBaseAction>;
+  using TrajectoryResult = adaptive_bt::ExecuteJointTrajectoryResult;
+  using GripperResult = adaptive_bt::GripperCommandResult;
+  using NavigateResult = adaptive_bt::NavigateBaseResult;
+  using TrajectorySlot = GoalSlot<TrajectoryServer::GoalHandle, TrajectoryResult>;
+  using GripperSlot = GoalSlot<GripperServer::GoalHandle, GripperResult>;
+  using NavigationSlot = GoalSlot<NavigateServer::GoalHandle, NavigateResult>;
+
+  /// What goal handles get: collected with `mutex_` held, sent after it is released.
+  struct Outbox
+  {
+    std::vector<TrajectorySlot::Completion> trajectory;
+    std::vector<GripperSlot::Completion> gripper;
+    std::vector<NavigationSlot::Completion> navigation;
+    std::optional<TrajectoryServer::GoalHandle> feedback_goal;
+    adaptive_bt::ExecuteJointTrajectoryFeedback feedback;
+
+    void add(std::optional<TrajectorySlot::Completion> c)
+    {
+      if (c)
+        trajectory.push_back(std::move(*c));
+    }
+    void add(std::optional<GripperSlot::Completion> c)
+    {
+      if (c)
+        gripper.push_back(std::move(*c));
+    }
+    void add(std::optional<NavigationSlot::Completion> c)
+    {
+      if (c)
+        navigation.push_back(std::move(*c));
+    }
+    void send()
+    {
+      for (auto& c : trajectory)
+        c.send();
+      for (auto& c : gripper)
+        c.send();
+      for (auto& c : navigation)
+        c.send();
+      if (feedback_goal)
+        feedback_goal->publishFeedback(feedback);
+      *this = Outbox();
+    }
+  };
+
+  /// A latched backend failure: goals are rejected until ~reset clears it.
+  struct Fault
+  {
+    std::string call;
+    std::string message;
+    ros::Time stamp;
+    bool commands_halted = false;  // write() is no longer called
+  };
 
   void onInit() override
   {
@@ -86,6 +172,8 @@ private:
         hw_ = loader_->createSharedInstance(type);
       }
       hw_->initialize(getName(), type, params, ResourceRegistry());
+      period_s_ = hw_->controlPeriodS();
+      simulated_ = hw_->isSimulated();
     }
     catch (const std::exception& ex)
     {
@@ -93,11 +181,24 @@ private:
       hw_.reset();
       return;
     }
+    if (!(period_s_ > 0.0))
+    {
+      NODELET_FATAL("hardware nodelet: hardware '%s' has a control period of %g s; it must be positive", type.c_str(),
+                    period_s_);
+      hw_.reset();
+      return;
+    }
 
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-    if (hw_->isSimulated())
+    if (simulated_)
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    fault_pub_ = pnh.advertise<adaptive_bt::HardwareFault>("fault", 1, true);
+    reset_service_ = pnh.advertiseService("reset", &HardwareNodelet::resetCb, this);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      publishFaultLocked();
+    }
     heartbeat_sub_ = nh.subscribe("heartbeat", 10, &HardwareNodelet::heartbeatCb, this);
     trajectory_server_ = std::make_unique<TrajectoryServer>(
         nh, "arm/execute_trajectory", [this](TrajectoryServer::GoalHandle gh) { trajectoryGoalCb(gh); },
@@ -107,14 +208,14 @@ private:
         [this](GripperServer::GoalHandle gh) { gripperCancelCb(gh); }, false);
     navigate_server_ = std::make_unique<NavigateServer>(
         nh, "base/navigate", [this](NavigateServer::GoalHandle gh) { navigateGoalCb(gh); },
-        [](NavigateServer::GoalHandle gh) { gh.setCanceled(); }, false);
+        [this](NavigateServer::GoalHandle gh) { navigateCancelCb(gh); }, false);
     trajectory_server_->start();
     gripper_server_->start();
     navigate_server_->start();
     last_heartbeat_ = std::chrono::steady_clock::now();
     running_ = true;
     thread_ = std::thread([this] { loop(); });
-    NODELET_INFO("hardware nodelet: %s at %.0f Hz, real-time factor %.2f", type.c_str(), 1.0 / hw_->controlPeriodS(),
+    NODELET_INFO("hardware nodelet: %s at %.0f Hz, real-time factor %.2f", type.c_str(), 1.0 / period_s_,
                  real_time_factor_);
   }
 
@@ -124,228 +225,433 @@ private:
     last_heartbeat_ = std::chrono::steady_clock::now();
   }
 
-  //---------------------------------------------------------------------------- arm goals
+  //------------------------------------------------------------------ goals, all actions
+  /// The goal callbacks' common path. `start` runs with `mutex_` held and no fault latched: it
+  /// gives the goal to the backend and returns "" or why the backend refuses it. The goal is
+  /// then handed over to the control thread and accepted — in that order, and the outcome the
+  /// control thread decides in between is sent here (see GoalSlot) — or rejected with the
+  /// refusal or the fault.
+  template <class Handle, class Slot>
+  void startGoal(Handle& gh, Slot& slot, const std::function<std::string()>& start)
+  {
+    using Result = typename Slot::ResultType;
+    static const std::string kReplaced = "replaced by a newer goal";
+    const std::string id = gh.getGoalID().id;
+    Outbox outbox;
+    std::string refusal;
+    int32_t refusal_code = TrajectoryResult::INVALID_GOAL;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (fault_)
+      {
+        refusal = faultReasonLocked();
+        refusal_code = TrajectoryResult::HARDWARE_FAULT;
+      }
+      else
+        try
+        {
+          refusal = start();
+          if (refusal.empty())
+            outbox.add(slot.handOver(gh, id, endingResult<Result>(TrajectoryResult::PREEMPTED, kReplaced), kReplaced));
+        }
+        catch (const BackendError& error)
+        {
+          latchFaultLocked(error, outbox);
+          refusal = faultReasonLocked();
+          refusal_code = TrajectoryResult::HARDWARE_FAULT;
+        }
+    }
+    outbox.send();
+    if (!refusal.empty())
+    {
+      gh.setRejected(endingResult<Result>(refusal_code, refusal), refusal);
+      return;
+    }
+    gh.setAccepted();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      outbox.add(slot.accept(id));
+    }
+    outbox.send();
+  }
+
+  /// The cancel callbacks' common path: for the active goal, `stop` (if any) stops what it
+  /// moves and the goal ends CANCELED with `stopped_text`; if stopping throws, the fault latch
+  /// aborts the goal instead. A goal the slot does not hold has not run (or has just ended).
+  template <class Handle, class Slot>
+  void cancelGoal(Handle& gh, Slot& slot, const std::function<void()>& stop, const std::string& stopped_text)
+  {
+    using Result = typename Slot::ResultType;
+    const std::string id = gh.getGoalID().id;
+    Outbox outbox;
+    bool held = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      held = slot.holds(id);
+      if (slot.isActive(id))
+        try
+        {
+          if (stop)
+            stop();
+          outbox.add(slot.finish(GoalOutcome::CANCELED, endingResult<Result>(TrajectoryResult::PREEMPTED, stopped_text),
+                                 stopped_text));
+        }
+        catch (const BackendError& error)
+        {
+          latchFaultLocked(error, outbox);
+        }
+    }
+    outbox.send();
+    if (!held)
+    {
+      const std::string text = "cancelled before it ran";
+      gh.setCanceled(endingResult<Result>(TrajectoryResult::PREEMPTED, text), text);
+    }
+  }
+
   void trajectoryGoalCb(TrajectoryServer::GoalHandle gh)
   {
-    const auto& goal = *gh.getGoal();
+    const auto goal = gh.getGoal();
     std::vector<std::vector<double>> positions;
     std::vector<double> times;
-    for (const auto& p : goal.points)
+    for (const auto& p : goal->points)
     {
       positions.push_back(p.positions);
       times.push_back(p.time_from_start.toSec());
     }
-    std::string error;
-    std::optional<TrajectoryServer::GoalHandle> replaced;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      error = hw_->startTrajectory(goal.joint_names, positions, times);
-      if (error.empty())
-      {
-        if (active_trajectory_)
-          replaced = active_trajectory_;
-        active_trajectory_ = gh;
-        feedback_countdown_ = 0;
-      }
-    }
-    adaptive_bt::ExecuteJointTrajectoryResult result;
-    if (!error.empty())
-    {
-      result.error_code = result.INVALID_GOAL;
-      result.error_string = error;
-      gh.setRejected(result, error);
-      return;
-    }
-    if (replaced)
-    {
-      result.error_code = result.PREEMPTED;
-      result.error_string = "replaced by a newer goal";
-      replaced->setCanceled(result, result.error_string);
-    }
-    gh.setAccepted();
+    startGoal(gh, trajectory_,
+              [&]
+              {
+                std::string refusal = callBackend(
+                    "startTrajectory()", [&] { return hw_->startTrajectory(goal->joint_names, positions, times); });
+                if (refusal.empty())
+                  feedback_countdown_ = 0;
+                return refusal;
+              });
   }
 
   void trajectoryCancelCb(TrajectoryServer::GoalHandle gh)
   {
-    bool was_active = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (active_trajectory_ && *active_trajectory_ == gh)
-      {
-        hw_->stopTrajectory();
-        active_trajectory_.reset();
-        was_active = true;
-      }
-    }
-    adaptive_bt::ExecuteJointTrajectoryResult result;
-    result.error_code = result.PREEMPTED;
-    result.error_string = was_active ? "cancelled: the arm stopped" : "cancelled before it ran";
-    gh.setCanceled(result, result.error_string);
+    cancelGoal(
+        gh, trajectory_, [this] { callBackend("stopTrajectory()", [this] { hw_->stopTrajectory(); }); },
+        "cancelled: the arm stopped");
   }
 
-  //------------------------------------------------------------------------ gripper goals
   void gripperGoalCb(GripperServer::GoalHandle gh)
   {
     const auto goal = gh.getGoal();
     if (!std::isfinite(goal->max_effort) || goal->max_effort < 0.0)
     {
-      gh.setRejected(adaptive_bt::GripperCommandResult(), "max_effort must be a non-negative number");
+      gh.setRejected(GripperResult(), "max_effort must be a non-negative number");
       return;
     }
-    std::optional<GripperServer::GoalHandle> replaced;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      hw_->commandGripper(goal->close, goal->max_effort);
-      replaced = active_gripper_;
-      active_gripper_ = gh;
-      gripper_still_steps_ = 0;
-      gripper_last_position_ = hw_->gripperPosition();
-    }
-    if (replaced)
-      replaced->setCanceled();
-    gh.setAccepted();
+    startGoal(gh, gripper_,
+              [&]
+              {
+                callBackend("commandGripper()", [&] { hw_->commandGripper(goal->close, goal->max_effort); });
+                gripper_last_position_ = callBackend("gripperPosition()", [&] { return hw_->gripperPosition(); });
+                gripper_still_steps_ = 0;
+                return std::string();
+              });
   }
 
   void gripperCancelCb(GripperServer::GoalHandle gh)
   {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (active_gripper_ && *active_gripper_ == gh)
-        active_gripper_.reset();
-    }
-    gh.setCanceled();
+    cancelGoal(gh, gripper_, nullptr,
+               "cancelled: the gripper still finishes its last command (Hardware has no gripper stop)");
   }
 
-  //--------------------------------------------------------------------------- base goals
   void navigateGoalCb(NavigateServer::GoalHandle gh)
   {
     const auto goal = gh.getGoal();
-    double duration = 0.0;
-    try
+    if (!std::isfinite(goal->x) || !std::isfinite(goal->y) || !std::isfinite(goal->yaw))
     {
-      std::lock_guard<std::mutex> lock(mutex_);
-      duration = hw_->navigateTo(goal->x, goal->y, goal->yaw);
-      active_navigation_ = gh;
-      navigation_duration_s_ = duration;
-    }
-    catch (const std::exception& ex)
-    {
-      gh.setRejected(adaptive_bt::NavigateBaseResult(), ex.what());
+      gh.setRejected(NavigateResult(), "the goal is not a finite pose: x, y and yaw must be numbers");
       return;
     }
-    gh.setAccepted();
+    startGoal(gh, navigation_,
+              [&]
+              {
+                navigation_duration_s_ =
+                    callBackend("navigateTo()", [&] { return hw_->navigateTo(goal->x, goal->y, goal->yaw); });
+                return std::string();
+              });
+  }
+
+  void navigateCancelCb(NavigateServer::GoalHandle gh)
+  {
+    cancelGoal(
+        gh, navigation_, [this] { callBackend("stopNavigation()", [this] { hw_->stopNavigation(); }); },
+        "cancelled: the base stopped");
+  }
+
+  //--------------------------------------------------------------------------- fault latch
+  /// Latches `error`: stops the arm and the base, aborts every goal with the message and
+  /// publishes the fault. "Stopped" means stopTrajectory() and stopNavigation() returned, and
+  /// write() keeps the backend holding still; when write() itself or a stop threw, the nodelet
+  /// cannot make the backend hold, so it stops calling write() (no command reaches it any more).
+  void latchFaultLocked(const BackendError& error, Outbox& outbox)
+  {
+    if (fault_)
+      return;  // the first failure is the cause; what follows is logged where it happens
+    Fault fault;
+    fault.call = error.call();
+    fault.stamp = ros::Time::now();
+    fault.commands_halted = error.call() == "write()";
+    fault.message = error.call() + " threw: " + error.what();
+    const auto try_to_stop = [&](const char* call, void (Hardware::*stop)())
+    {
+      if (error.call() == call)
+      {
+        fault.commands_halted = true;  // it has just failed; the cause already says how
+        return;
+      }
+      try
+      {
+        callBackend(call, [&] { (*hw_.*stop)(); });
+      }
+      catch (const BackendError& stop_error)
+      {
+        fault.commands_halted = true;
+        fault.message += std::string("; then ") + stop_error.call() + " threw: " + stop_error.what();
+      }
+    };
+    try_to_stop("stopTrajectory()", &Hardware::stopTrajectory);
+    try_to_stop("stopNavigation()", &Hardware::stopNavigation);
+    fault.message += fault.commands_halted ? "; write() is no longer called" : "; the arm and the base stopped";
+    fault_ = fault;
+
+    const std::string text = "hardware fault: " + fault.message;
+    TrajectoryResult trajectory;
+    trajectory.error_code = TrajectoryResult::HARDWARE_FAULT;
+    trajectory.error_string = text;
+    outbox.add(trajectory_.finish(GoalOutcome::ABORTED, trajectory, text));
+    outbox.add(gripper_.finish(GoalOutcome::ABORTED, GripperResult(), text));
+    outbox.add(navigation_.finish(GoalOutcome::ABORTED, NavigateResult(), text));
+    NODELET_ERROR("hardware nodelet: %s; new goals are rejected until %s is called", text.c_str(),
+                  reset_service_.getService().c_str());
+    publishFaultLocked();
+  }
+
+  std::string faultReasonLocked() const
+  {
+    return "hardware fault latched at " + std::to_string(fault_->stamp.toSec()) + " s: " + fault_->message + "; call " +
+           reset_service_.getService() + " (std_srvs/Trigger) to clear it";
+  }
+
+  /// Published with `mutex_` held so the latched topic's messages come in the latch's order
+  /// (publish() only queues the message).
+  void publishFaultLocked()
+  {
+    adaptive_bt::HardwareFaultPtr msg(new adaptive_bt::HardwareFault);
+    msg->active = fault_.has_value();
+    if (fault_)
+    {
+      msg->call = fault_->call;
+      msg->message = fault_->message;
+      msg->stamp = fault_->stamp;
+      msg->commands_halted = fault_->commands_halted;
+    }
+    else
+      msg->stamp = ros::Time::now();
+    fault_pub_.publish(msg);
+  }
+
+  /// ~reset: clears the fault when the backend reads and stops without throwing again; a
+  /// backend that still throws latches the fault again (here, or in the next control period).
+  bool resetCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    Outbox outbox;  // stays empty: no goal runs while a fault is latched
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!fault_)
+      {
+        res.success = true;
+        res.message = "no fault is latched";
+        return true;
+      }
+      const std::string cleared = fault_->message;
+      fault_.reset();
+      try
+      {
+        HardwareState probe;
+        callBackend("read()", [&] { hw_->read(probe); });
+        callBackend("stopTrajectory()", [&] { hw_->stopTrajectory(); });
+        callBackend("stopNavigation()", [&] { hw_->stopNavigation(); });
+        publishFaultLocked();
+        res.success = true;
+        res.message = "cleared the fault: " + cleared;
+        NODELET_WARN("hardware nodelet: %s", res.message.c_str());
+      }
+      catch (const BackendError& error)
+      {
+        latchFaultLocked(error, outbox);
+        res.success = false;
+        res.message = "the backend still fails, so the fault stays latched: " + fault_->message;
+      }
+    }
+    outbox.send();
+    return true;
   }
 
   //------------------------------------------------------------------------- control loop
   void loop()
   {
-    const double dt = hw_->controlPeriodS();
     const auto wall_start = std::chrono::steady_clock::now();
-    const int tf_every = std::max(1, int(std::lround(1.0 / (tf_rate_hz_ * dt))));
+    const int tf_every = std::max(1, int(std::lround(1.0 / (tf_rate_hz_ * period_s_))));
+    const auto period =
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s_));
     uint64_t step = 0;
     HardwareState state;
     while (running_ && ros::ok())
     {
-      // Everything the goal handles need is collected under the lock and sent after it.
-      std::optional<TrajectoryServer::GoalHandle> traj_done, traj_feedback;
-      adaptive_bt::ExecuteJointTrajectoryResult traj_result;
-      adaptive_bt::ExecuteJointTrajectoryFeedback traj_fb;
-      bool traj_succeeded = false;
-      std::optional<GripperServer::GoalHandle> gripper_done;
-      adaptive_bt::GripperCommandResult gripper_result;
-      std::optional<NavigateServer::GoalHandle> navigation_done;
-      adaptive_bt::NavigateBaseResult navigation_result;
+      Outbox outbox;
       std::vector<NamedFrame> frames;
+      bool have_reading = false;
+      bool commands_halted = false;
+      try
       {
-        std::lock_guard<std::mutex> lock(mutex_);
-        hw_->write();
-        hw_->read(state);
-        if (active_trajectory_)
         {
-          const double since_heartbeat =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
-          const TrajectoryStatus st = hw_->trajectoryStatus();
-          traj_result.peak_effort = st.peak_effort_nm;
-          if (require_heartbeat_ && since_heartbeat > heartbeat_timeout_s_)
+          std::lock_guard<std::mutex> lock(mutex_);
+          const bool frames_due = step % uint64_t(tf_every) == 0;
+          try
           {
-            hw_->stopTrajectory();
-            traj_result.error_code = traj_result.HEARTBEAT_LOST;
-            traj_result.error_string = "no heartbeat for " + std::to_string(since_heartbeat) + " s: the arm stopped";
-            traj_done = active_trajectory_;
+            if (fault_)
+              faultedStepLocked(state, have_reading, frames_due, frames);
+            else
+              controlStepLocked(state, have_reading, frames_due, frames, outbox);
           }
-          else if (st.state == TrajectoryStatus::State::SUCCEEDED)
+          catch (const BackendError& error)
           {
-            traj_result.error_code = traj_result.SUCCESSFUL;
-            traj_done = active_trajectory_;
-            traj_succeeded = true;
+            latchFaultLocked(error, outbox);
           }
-          else if (st.state == TrajectoryStatus::State::FAILED || st.state == TrajectoryStatus::State::CANCELED)
+          catch (const std::exception& ex)
           {
-            traj_result.error_code = traj_result.OVERLOAD;
-            traj_result.error_string = st.message.empty() ? "stopped by the hardware" : st.message;
-            traj_done = active_trajectory_;
+            latchFaultLocked(BackendError("the control loop", ex.what()), outbox);
           }
-          else if (feedback_countdown_-- <= 0)
-          {
-            feedback_countdown_ = 10;
-            traj_fb.progress = st.progress;
-            traj_fb.peak_effort = st.peak_effort_nm;
-            traj_fb.actual_positions = state.position_rad;
-            traj_feedback = active_trajectory_;
-          }
-          if (traj_done)
-            active_trajectory_.reset();
+          commands_halted = fault_ && fault_->commands_halted;
         }
-        if (active_gripper_)
-        {
-          const double pos = hw_->gripperPosition();
-          gripper_still_steps_ = std::fabs(pos - gripper_last_position_) < 1e-9 ? gripper_still_steps_ + 1 : 0;
-          gripper_last_position_ = pos;
-          if (gripper_still_steps_ >= 25)
-          {
-            gripper_result.grasped = hw_->isGrasping();
-            gripper_result.effort = state.effort_nm.empty() ? 0.0 : state.effort_nm.back();
-            gripper_done = active_gripper_;
-            active_gripper_.reset();
-          }
-        }
-        if (active_navigation_ && !hw_->isNavigating())
-        {
-          navigation_result.arrived = true;
-          navigation_result.duration = navigation_duration_s_;
-          navigation_done = active_navigation_;
-          active_navigation_.reset();
-        }
-        if (step % uint64_t(tf_every) == 0)
-          frames = hw_->frames();
+        outbox.send();
+        if (have_reading)
+          publish(state, frames);
       }
-      if (traj_done)
+      catch (const std::exception& ex)
       {
-        if (traj_succeeded)
-          traj_done->setSucceeded(traj_result);
-        else
-          traj_done->setAborted(traj_result, traj_result.error_string);
+        NODELET_ERROR_THROTTLE(1.0, "hardware nodelet: control loop: %s", ex.what());
       }
-      if (traj_feedback)
-        traj_feedback->publishFeedback(traj_fb);
-      if (gripper_done)
-        gripper_done->setSucceeded(gripper_result);
-      if (navigation_done)
-        navigation_done->setSucceeded(navigation_result);
-
-      publish(state, frames);
       ++step;
-      // Pace simulated time against the wall clock.
-      if (hw_->isSimulated())
-        std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                       std::chrono::duration<double>(step * dt / real_time_factor_)));
+      // Pace simulated time against the wall clock; a real backend paces itself in write(),
+      // so without write() the loop sleeps a period instead of spinning.
+      if (simulated_)
+        std::this_thread::sleep_until(wall_start +
+                                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                          std::chrono::duration<double>(step * period_s_ / real_time_factor_)));
+      else if (commands_halted)
+        std::this_thread::sleep_for(period);
+    }
+  }
+
+  /// One control period without a fault; a backend exception propagates as a BackendError.
+  void controlStepLocked(HardwareState& state, bool& have_reading, bool frames_due, std::vector<NamedFrame>& frames,
+                         Outbox& outbox)
+  {
+    callBackend("write()", [&] { hw_->write(); });
+    callBackend("read()", [&] { hw_->read(state); });
+    have_reading = true;
+    if (trajectory_.hasActive())
+    {
+      const double since_heartbeat =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
+      const TrajectoryStatus st = callBackend("trajectoryStatus()", [&] { return hw_->trajectoryStatus(); });
+      TrajectoryResult result;
+      result.peak_effort = st.peak_effort_nm;
+      if (require_heartbeat_ && since_heartbeat > heartbeat_timeout_s_)
+      {
+        callBackend("stopTrajectory()", [&] { hw_->stopTrajectory(); });
+        result.error_code = TrajectoryResult::HEARTBEAT_LOST;
+        result.error_string = "no heartbeat for " + std::to_string(since_heartbeat) + " s: the arm stopped";
+        outbox.add(trajectory_.finish(GoalOutcome::ABORTED, result, result.error_string));
+      }
+      else if (st.state == TrajectoryStatus::State::SUCCEEDED)
+      {
+        result.error_code = TrajectoryResult::SUCCESSFUL;
+        outbox.add(trajectory_.finish(GoalOutcome::SUCCEEDED, result, ""));
+      }
+      else if (st.state == TrajectoryStatus::State::FAILED || st.state == TrajectoryStatus::State::CANCELED)
+      {
+        result.error_code = TrajectoryResult::OVERLOAD;
+        result.error_string = st.message.empty() ? "stopped by the hardware" : st.message;
+        outbox.add(trajectory_.finish(GoalOutcome::ABORTED, result, result.error_string));
+      }
+      else if (feedback_countdown_-- <= 0)
+      {
+        feedback_countdown_ = 10;
+        outbox.feedback_goal = trajectory_.acceptedActive();
+        outbox.feedback.progress = st.progress;
+        outbox.feedback.peak_effort = st.peak_effort_nm;
+        outbox.feedback.actual_positions = state.position_rad;
+      }
+    }
+    if (gripper_.hasActive())
+    {
+      const double position_rad = callBackend("gripperPosition()", [&] { return hw_->gripperPosition(); });
+      gripper_still_steps_ = std::fabs(position_rad - gripper_last_position_) < 1e-9 ? gripper_still_steps_ + 1 : 0;
+      gripper_last_position_ = position_rad;
+      if (gripper_still_steps_ >= 25)
+      {
+        GripperResult result;
+        result.grasped = callBackend("isGrasping()", [&] { return hw_->isGrasping(); });
+        result.effort = state.effort_nm.empty() ? 0.0 : state.effort_nm.back();
+        outbox.add(gripper_.finish(GoalOutcome::SUCCEEDED, result, ""));
+      }
+    }
+    if (navigation_.hasActive() && !callBackend("isNavigating()", [&] { return hw_->isNavigating(); }))
+    {
+      NavigateResult result;
+      result.arrived = true;
+      result.duration = navigation_duration_s_;
+      outbox.add(navigation_.finish(GoalOutcome::SUCCEEDED, result, ""));
+    }
+    if (frames_due)
+      frames = callBackend("frames()", [&] { return hw_->frames(); });
+  }
+
+  /// One control period with a fault latched: keep the backend holding still (unless commands
+  /// are halted) and publish what it still reads. Joint states keep coming while read() works,
+  /// so the executor and the operator see where the arm is; a reading that throws is skipped,
+  /// never replaced by a stale one.
+  void faultedStepLocked(HardwareState& state, bool& have_reading, bool frames_due, std::vector<NamedFrame>& frames)
+  {
+    if (!fault_->commands_halted)
+      try
+      {
+        callBackend("write()", [&] { hw_->write(); });
+      }
+      catch (const BackendError& error)
+      {
+        fault_->commands_halted = true;
+        fault_->message += std::string("; then write() threw: ") + error.what() + "; write() is no longer called";
+        NODELET_ERROR("hardware nodelet: %s", fault_->message.c_str());
+        publishFaultLocked();
+      }
+    try
+    {
+      callBackend("read()", [&] { hw_->read(state); });
+      have_reading = true;
+      if (frames_due)
+        frames = callBackend("frames()", [&] { return hw_->frames(); });
+    }
+    catch (const BackendError& error)
+    {
+      NODELET_WARN_THROTTLE(5.0, "hardware nodelet: with a fault latched, %s threw: %s", error.call().c_str(),
+                            error.what());
     }
   }
 
   void publish(const HardwareState& state, const std::vector<NamedFrame>& frames)
   {
     const ros::Time stamp(std::max(0.0, state.stamp_s));
-    if (hw_->isSimulated())
+    if (simulated_)
     {
       rosgraph_msgs::ClockPtr clock(new rosgraph_msgs::Clock);
       clock->clock = stamp;
@@ -380,27 +686,31 @@ private:
 
   std::unique_ptr<pluginlib::ClassLoader<Hardware>> loader_;  // outlives hw_
   std::shared_ptr<Hardware> hw_;
+  double period_s_ = 0.0;
+  bool simulated_ = false;
   double real_time_factor_ = 1.0;
   double tf_rate_hz_ = 100.0;
   double heartbeat_timeout_s_ = 0.5;
   bool require_heartbeat_ = true;
 
-  ros::Publisher joint_pub_, clock_pub_;
+  ros::Publisher joint_pub_, clock_pub_, fault_pub_;
   ros::Subscriber heartbeat_sub_;
+  ros::ServiceServer reset_service_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   std::unique_ptr<TrajectoryServer> trajectory_server_;
   std::unique_ptr<GripperServer> gripper_server_;
   std::unique_ptr<NavigateServer> navigate_server_;
 
   std::mutex mutex_;
-  std::optional<TrajectoryServer::GoalHandle> active_trajectory_;
+  TrajectorySlot trajectory_;
   int feedback_countdown_ = 0;
-  std::optional<GripperServer::GoalHandle> active_gripper_;
+  GripperSlot gripper_;
   int gripper_still_steps_ = 0;
   double gripper_last_position_ = 0.0;
-  std::optional<NavigateServer::GoalHandle> active_navigation_;
+  NavigationSlot navigation_;
   double navigation_duration_s_ = 0.0;
   std::chrono::steady_clock::time_point last_heartbeat_;
+  std::optional<Fault> fault_;
 
   std::atomic<bool> running_ { false };
   std::thread thread_;

@@ -77,7 +77,8 @@ TEST(HardwareNodelet, JointStatesClockAndTf)
   EXPECT_GT(std::fabs(js.effort[1]), 1.0);  // joint2 holds the arm against gravity
   EXPECT_GT(js.header.stamp.toSec(), 0.0);
 
-  ASSERT_GT(g_clock->count(), 0) << "no /clock";
+  // Its subscription may connect after the joint states' one.
+  ASSERT_TRUE(waitFor([] { return g_clock->count() > 0; }, 10.0)) << "no /clock";
   const double c0 = g_clock->last().clock.toSec();
   EXPECT_TRUE(waitFor([c0] { return g_clock->last().clock.toSec() > c0 + 0.5; }, 5.0));
 
