@@ -47,7 +47,10 @@ Fault::Type faultTypeFromString(const std::string& t)
 }
 
 Simulator::Simulator(SceneConfig config)
-    : config_(std::move(config)), base_(config_.base, config_.base_pose), executor_(config_.arm), rng_(config_.seed)
+    : config_(std::move(config)),
+      base_(config_.base, config_.base_pose),
+      executor_(config_.arm, config_.trajectory_arrival),
+      rng_(config_.seed)
 {
   if (!(config_.dt_s > 0.0) || config_.dt_s > 0.05)
     throw std::invalid_argument("scene: dt_s must be in (0, 0.05] s");
@@ -110,6 +113,64 @@ const EStopSpec& Simulator::estopSpec(const std::string& name) const
 void Simulator::log(const std::string& type, const std::string& text)
 {
   events_.push_back({ time_s_, type, text });
+}
+
+std::string Simulator::describe(const DamageEpisode& e)
+{
+  std::string text = e.joint + " overloaded: peak " + std::to_string(e.peak_demand_nm) + " N·m demanded, hard limit " +
+                     std::to_string(e.limit_nm) + " N·m";
+  if (e.overloaded_joints.size() > 1)
+  {
+    text += "; overloaded joints:";
+    for (const auto& name : e.overloaded_joints)
+      text += " " + name;
+  }
+  if (!e.ongoing())
+    text += "; lasted " + std::to_string(e.end_s - e.start_s) + " s";
+  return text;
+}
+
+void Simulator::recordOverload(const Eigen::VectorXd& demand)
+{
+  if (damage_episodes_.empty() || !damage_episodes_.back().ongoing())
+  {
+    DamageEpisode started;
+    started.start_s = time_s_;
+    damage_episodes_.push_back(started);
+    damage_event_index_ = events_.size();
+    log("damage", "");
+  }
+  DamageEpisode& e = damage_episodes_.back();
+  const auto& joints = config_.arm.joints();
+  bool changed = false;
+  for (size_t i = 0; i < joints.size(); ++i)
+  {
+    const double demand_nm = std::fabs(demand[Eigen::Index(i)]);
+    const double limit_nm = joints[i].effort_limit_nm;
+    if (!(demand_nm > limit_nm))
+      continue;
+    if (std::find(e.overloaded_joints.begin(), e.overloaded_joints.end(), joints[i].name) == e.overloaded_joints.end())
+    {
+      e.overloaded_joints.push_back(joints[i].name);
+      changed = true;
+    }
+    if (e.joint.empty() || demand_nm / limit_nm > e.peak_demand_nm / e.limit_nm)
+    {
+      e.joint = joints[i].name;
+      e.peak_demand_nm = demand_nm;
+      e.limit_nm = limit_nm;
+      changed = true;
+    }
+  }
+  if (changed)
+    events_[damage_event_index_].text = describe(e);
+}
+
+void Simulator::endDamageEpisode()
+{
+  DamageEpisode& e = damage_episodes_.back();
+  e.end_s = time_s_;
+  events_[damage_event_index_].text = describe(e);
 }
 
 void Simulator::injectFault(const Fault& f)
@@ -361,19 +422,27 @@ void Simulator::step()
     demand[i] += jp.damping_nm_s * qd_cmd[i] + jp.friction_nm * std::tanh(qd_cmd[i] / 0.01);
   }
 
-  int overloaded = -1;
+  int overloaded = -1;  // the joint furthest beyond its hard limit this step
+  double overload_ratio = 0.0;
   for (Eigen::Index i = 0; i < n; ++i)
-    if (std::fabs(demand[i]) > arm.joints()[size_t(i)].effort_limit_nm)
+  {
+    const double limit_nm = arm.joints()[size_t(i)].effort_limit_nm;
+    if (std::fabs(demand[i]) > limit_nm && (overloaded < 0 || std::fabs(demand[i]) / limit_nm > overload_ratio))
+    {
       overloaded = int(i);
+      overload_ratio = std::fabs(demand[i]) / limit_nm;
+    }
+  }
   if (overloaded >= 0)
   {
-    // The actuator cannot deliver it: a damage event; the arm stops where it is.
-    const auto& jp = arm.joints()[size_t(overloaded)];
-    ++damage_events_;
-    const std::string why = jp.name + " overloaded: " + std::to_string(std::fabs(demand[overloaded])) +
-                            " N·m demanded, hard limit " + std::to_string(jp.effort_limit_nm) + " N·m";
-    log("damage", why);
-    executor_.abort(why);
+    // The actuator cannot deliver it: damage (one event per episode); the arm stops where it is.
+    recordOverload(demand);
+    if (executor_.isActive())
+    {
+      const auto& jp = arm.joints()[size_t(overloaded)];
+      executor_.abort(jp.name + " overloaded: " + std::to_string(std::fabs(demand[overloaded])) +
+                      " N·m demanded, hard limit " + std::to_string(jp.effort_limit_nm) + " N·m");
+    }
     q_hold_ = q_;
     qd_.setZero();
     for (Eigen::Index i = 0; i < n; ++i)
@@ -385,6 +454,8 @@ void Simulator::step()
   }
   else
   {
+    if (!damage_episodes_.empty() && damage_episodes_.back().ongoing())
+      endDamageEpisode();
     q_ = q_next;
     qd_ = qd_cmd;
     effort_.head(n) = demand;
@@ -454,6 +525,11 @@ void Simulator::step()
 
   time_s_ += dt;
   ++steps_;
+  // Arrival is judged on the true joint positions, not the noisy reading.
+  const bool was_running = executor_.isActive();
+  executor_.observe(time_s_, q_);
+  if (was_running && executor_.state() == TrajectoryExecutor::State::ABORTED)
+    q_hold_ = q_;  // it did not arrive in time: the arm stops where it is, as after an overload
   updateReading();
 }
 

@@ -2,9 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace adaptive_bt::sim
 {
+namespace
+{
+/// What progress() reads for a goal that has not arrived, however late: 1 means arrived.
+const double kProgressBeforeArrival = std::nextafter(1.0, 0.0);
+}  // namespace
+
 const char* toStr(TrajectoryExecutor::State s)
 {
   switch (s)
@@ -21,6 +28,23 @@ const char* toStr(TrajectoryExecutor::State s)
       return "canceled";
   }
   return "?";
+}
+
+TrajectoryExecutor::TrajectoryExecutor(const ArmModel& model, const ArrivalCriteria& arrival) : model_(&model)
+{
+  setArrivalCriteria(arrival);
+}
+
+void TrajectoryExecutor::setArrivalCriteria(const ArrivalCriteria& arrival)
+{
+  if (!(arrival.tolerance_rad > 0.0) || !std::isfinite(arrival.tolerance_rad))
+    throw std::invalid_argument("trajectory executor: the arrival tolerance is " +
+                                std::to_string(arrival.tolerance_rad) + " rad; expected a positive finite number");
+  if (!(arrival.settle_timeout_s >= 0.0) || !std::isfinite(arrival.settle_timeout_s))
+    throw std::invalid_argument("trajectory executor: the settle timeout is " +
+                                std::to_string(arrival.settle_timeout_s) +
+                                " s; expected a finite number of seconds, 0 or more");
+  arrival_ = arrival;
 }
 
 std::string TrajectoryExecutor::start(const std::vector<TrajectoryPoint>& points, const Eigen::VectorXd& q_now,
@@ -74,7 +98,6 @@ std::string TrajectoryExecutor::start(const std::vector<TrajectoryPoint>& points
   start_s_ = now_s;
   state_ = State::RUNNING;
   abort_reason_.clear();
-  hold_ = points_.back().q;
   peak_effort_nm = Eigen::VectorXd::Zero(Eigen::Index(n));
   return "";
 }
@@ -101,7 +124,8 @@ double TrajectoryExecutor::progress(double now_s) const
   if (state_ == State::SUCCEEDED)
     return 1.0;
   const double total = points_.back().time_from_start_s;
-  return total > 0.0 ? std::clamp((now_s - start_s_) / total, 0.0, 1.0) : 1.0;
+  const double elapsed = total > 0.0 ? std::clamp((now_s - start_s_) / total, 0.0, 1.0) : 1.0;
+  return std::min(elapsed, kProgressBeforeArrival);
 }
 
 void TrajectoryExecutor::setpoint(double now_s, Eigen::VectorXd& q_des, Eigen::VectorXd& qd_des)
@@ -113,8 +137,7 @@ void TrajectoryExecutor::setpoint(double now_s, Eigen::VectorXd& q_des, Eigen::V
   const double t = now_s - start_s_;
   if (t >= points_.back().time_from_start_s)
   {
-    q_des = points_.back().q;
-    state_ = State::SUCCEEDED;
+    q_des = points_.back().q;  // held until observe() sees the arm there (or gives up)
     return;
   }
   for (size_t k = 1; k < points_.size(); ++k)
@@ -128,6 +151,39 @@ void TrajectoryExecutor::setpoint(double now_s, Eigen::VectorXd& q_des, Eigen::V
       qd_des = (b.q - a.q) / seg;
       return;
     }
+}
+
+void TrajectoryExecutor::observe(double now_s, const Eigen::VectorXd& q_rad)
+{
+  if (state_ != State::RUNNING)
+    return;
+  const Eigen::VectorXd& goal = points_.back().q;
+  if (q_rad.size() != goal.size())
+    throw std::invalid_argument("trajectory executor: observe() got " + std::to_string(q_rad.size()) +
+                                " joint positions for an arm of " + std::to_string(goal.size()) + " joints");
+  const double since_end_s = now_s - start_s_ - points_.back().time_from_start_s;
+  if (since_end_s < 0.0)
+    return;  // the setpoint is still on its way
+  // Written so that a NaN position counts as out of tolerance.
+  auto within = [&](Eigen::Index i) { return std::fabs(q_rad[i] - goal[i]) <= arrival_.tolerance_rad; };
+  bool arrived = true;
+  for (Eigen::Index i = 0; i < goal.size() && arrived; ++i)
+    arrived = within(i);
+  if (arrived)
+  {
+    state_ = State::SUCCEEDED;
+    return;
+  }
+  if (since_end_s < arrival_.settle_timeout_s)
+    return;
+  std::string late;
+  for (Eigen::Index i = 0; i < goal.size(); ++i)
+    if (!within(i))
+      late += (late.empty() ? "" : ", ") + model_->joints()[size_t(i)].name + " at " + std::to_string(q_rad[i]) +
+              " rad is " + std::to_string(q_rad[i] - goal[i]) + " rad from its target " + std::to_string(goal[i]) +
+              " rad";
+  abort("not arrived " + std::to_string(since_end_s) + " s after the trajectory's end: " + late + " (tolerance " +
+        std::to_string(arrival_.tolerance_rad) + " rad per joint)");
 }
 
 }  // namespace adaptive_bt::sim

@@ -16,6 +16,15 @@
 using namespace adaptive_bt::sim;
 using ::testing::HasSubstr;
 
+namespace adaptive_bt::sim
+{
+/// Readable states in gtest failure messages.
+void PrintTo(TrajectoryExecutor::State state, std::ostream* os)
+{
+  *os << toStr(state);
+}
+}  // namespace adaptive_bt::sim
+
 namespace
 {
 Eigen::VectorXd forward()
@@ -312,6 +321,61 @@ TEST(Simulator, OverloadIsADamageEventAndStopsTheArm)
   EXPECT_TRUE(logged);
 }
 
+TEST(Simulator, AnOverloadEpisodeIsOneDamageEventHoweverManyStepsItLasts)
+{
+  // A 12 kg case of water held at the tool in the "forward" pose needs more than the hard
+  // limits of joint2, joint3 and joint4 at rest (the arm's statics, checked here), so every
+  // step it is held is overloaded. The base is rigid so that the released case stays between
+  // the jaws and can be picked up again.
+  SceneConfig scene;
+  scene.sensors.grasp_offset_m = 0.0;
+  scene.base.linear_compliance_m_per_n = 0.0;
+  scene.base.angular_compliance_rad_per_nm = 0.0;
+  Simulator probe(scene);
+  const ArmModel& arm = probe.arm();
+  GroceryParams water;
+  water.name = "water_case";
+  water.mass_kg = 12.0;
+  water.width_m = 0.07;
+  const Eigen::Vector3d gravity_base = probe.armBaseWorld().linear().transpose() * Eigen::Vector3d(0, 0, -9.81);
+  Vector6d weight;
+  weight << water.mass_kg * gravity_base, Eigen::Vector3d::Zero();
+  const Eigen::VectorXd demand = arm.gravityTorques(probe.q(), gravity_base) +
+                                 arm.externalWrenchTorques(probe.q(), weight, arm.toolPose(probe.q()).translation());
+  std::vector<std::string> overloaded;
+  for (size_t i = 0; i < arm.dof(); ++i)
+    if (std::fabs(demand[Eigen::Index(i)]) > arm.joints()[i].effort_limit_nm)
+      overloaded.push_back(arm.joints()[i].name);
+  ASSERT_EQ(overloaded, (std::vector<std::string> { "joint2", "joint3", "joint4" }));
+  scene.items.push_back(
+      { water, Eigen::Translation3d(probe.plannedToolPoseWorld().translation()) * Eigen::Quaterniond::Identity() });
+
+  Simulator sim(scene);
+  sim.commandGripper(true, 10.0);
+  ASSERT_EQ(sim.graspKind(), Simulator::GraspKind::ITEM);
+  sim.stepFor(0.5);  // 250 steps, every one of them overloaded, three joints at once
+  EXPECT_EQ(sim.damageEvents(), 1);
+  sim.commandGripper(false, 10.0);  // let go: the overload ends
+  sim.stepFor(0.1);
+  EXPECT_EQ(sim.damageEvents(), 1);
+  sim.commandGripper(true, 10.0);  // picked up again: a second episode
+  ASSERT_EQ(sim.graspKind(), Simulator::GraspKind::ITEM);
+  sim.stepFor(0.2);
+  EXPECT_EQ(sim.damageEvents(), 2);
+
+  std::vector<SimEvent> damage;
+  for (const auto& e : sim.events())
+    if (e.type == "damage")
+      damage.push_back(e);
+  ASSERT_EQ(damage.size(), 2u);
+  // Stamped when the episode starts; naming the joint loaded furthest beyond its hard limit
+  // (joint3, 66 N·m of 30) and its peak demand.
+  EXPECT_NEAR(damage[0].time_s, 0.0, 1e-9);
+  EXPECT_NEAR(damage[1].time_s, 0.6, 1.5 * sim.dt());
+  for (const auto& e : damage)
+    EXPECT_THAT(e.text, HasSubstr("joint3 overloaded: peak"));
+}
+
 TEST(Simulator, BaseDeviationGrowsWithWrenchAndReach)
 {
   SceneConfig scene;
@@ -521,6 +585,73 @@ TEST(TrajectoryExecutor, RejectsBadGoalsWithTheReason)
   sim.stepFor(0.5);
   EXPECT_NEAR(sim.q()[0], j1, 0.02);
   EXPECT_EQ(sim.executor().state(), TrajectoryExecutor::State::CANCELED);
+}
+
+namespace
+{
+/// The largest |true joint position − target| over the arm's joints, rad.
+double largestJointErrorRad(const Simulator& sim, const Eigen::VectorXd& target)
+{
+  return (sim.q() - target).cwiseAbs().maxCoeff();
+}
+}  // namespace
+
+TEST(TrajectoryExecutor, SucceedsWhenTheArmHasArrivedNotWhenTheSetpointTimeHasPassed)
+{
+  SceneConfig scene;
+  // Readings five times the tolerance off: arrival is judged on the true joint positions.
+  scene.sensors.position_noise_rad = 0.05;
+  Simulator sim(scene);
+  // A 50 mrad nudge of joint1 in 60 ms: the servo's 15 rad/s² acceleration limit leaves the
+  // arm about 20 mrad short when the setpoint reaches the target.
+  Eigen::VectorXd target = sim.q();
+  target[0] += 0.05;
+  ASSERT_EQ(sim.startTrajectory({ { target, 0.06 } }), "");
+  const double end_s = sim.now() + 0.06;
+  while (sim.now() < end_s + 0.5 * sim.dt())
+    sim.step();
+  EXPECT_GT(largestJointErrorRad(sim, target), 0.01);
+  EXPECT_EQ(sim.executor().state(), TrajectoryExecutor::State::RUNNING);
+  EXPECT_LT(sim.executor().progress(sim.now()), 1.0);
+
+  double error_before_last_step_rad = largestJointErrorRad(sim, target);
+  while (sim.executor().isActive() && sim.now() < end_s + 1.0)
+  {
+    error_before_last_step_rad = largestJointErrorRad(sim, target);
+    sim.step();
+  }
+  ASSERT_EQ(sim.executor().state(), TrajectoryExecutor::State::SUCCEEDED) << sim.executor().abortReason();
+  EXPECT_LE(largestJointErrorRad(sim, target), 0.01);
+  EXPECT_GT(error_before_last_step_rad, 0.01);  // it succeeded at the first step within the tolerance
+  EXPECT_DOUBLE_EQ(sim.executor().progress(sim.now()), 1.0);
+  // This short move settles without leaving the tolerance band again.
+  for (int i = 0; i < 100; ++i)
+  {
+    sim.step();
+    EXPECT_LE(largestJointErrorRad(sim, target), 0.01) << "at t = " << sim.now() << " s";
+  }
+}
+
+TEST(TrajectoryExecutor, AbortsWithTheReasonWhenTheArmHasNotArrivedHalfASecondAfterTheEnd)
+{
+  SceneConfig scene;
+  // A drive too weak to follow (0.5 rad/s²): when the setpoint reaches joint1's target after
+  // 1 s the arm has come a quarter of the way, and half a second later it is still 0.4 rad short.
+  scene.acceleration_limit_rad_s2 = 0.5;
+  Simulator sim(scene);
+  Eigen::VectorXd target = sim.q();
+  target[0] += 1.0;
+  ASSERT_EQ(sim.startTrajectory({ { target, 1.0 } }), "");
+  const double end_s = sim.now() + 1.0;
+  while (sim.executor().isActive() && sim.now() < end_s + 2.0)
+    sim.step();
+  EXPECT_EQ(sim.executor().state(), TrajectoryExecutor::State::ABORTED);
+  EXPECT_NEAR(sim.now(), end_s + 0.5, 1.5 * sim.dt());
+  EXPECT_GT(std::fabs(sim.q()[0] - target[0]), 0.3);
+  EXPECT_THAT(sim.executor().abortReason(), HasSubstr("not arrived"));
+  EXPECT_THAT(sim.executor().abortReason(), HasSubstr("joint1"));
+  EXPECT_THAT(sim.executor().abortReason(), ::testing::Not(HasSubstr("joint2")));  // only joints out of tolerance
+  EXPECT_LT(sim.executor().progress(sim.now()), 1.0);
 }
 
 TEST(Scene, LoadsTheShippedSceneAndRejectsBadKeys)

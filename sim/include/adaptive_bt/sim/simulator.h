@@ -119,6 +119,8 @@ struct SceneConfig
   double acceleration_limit_rad_s2 = 15.0;  ///< per joint (an estimate; the SDK gives none)
   double grasp_tolerance_m = 0.015;
   double jaw_lever_m = 0.055;  ///< gripper torque -> fingertip force
+  /// When a trajectory counts as arrived (tolerance, settle timeout); see TrajectoryExecutor.
+  ArrivalCriteria trajectory_arrival;
   uint64_t seed = 1;
 };
 
@@ -130,6 +132,21 @@ struct SimEvent
   std::string text;
 };
 
+/// One overload episode, i.e. one damage event. It starts at the first control step on which a
+/// joint's demanded effort exceeds its hard limit and ends at the first step on which no
+/// joint's does. Joints that overload while it lasts belong to the same episode: one
+/// excessive load is one event, however many joints it reaches and however many steps it lasts.
+struct DamageEpisode
+{
+  double start_s = 0.0;         ///< the first overloaded step
+  double end_s = -1.0;          ///< the first step without overload; -1 while it lasts
+  std::string joint;            ///< the joint loaded furthest beyond its hard limit (largest |demand| / limit)
+  double peak_demand_nm = 0.0;  ///< that joint's largest |demand|
+  double limit_nm = 0.0;        ///< its hard limit
+  std::vector<std::string> overloaded_joints;  ///< every joint that overloaded, in the order they did
+  bool ongoing() const { return end_s < 0.0; }
+};
+
 /// The simulated robot and its world, stepped in lockstep: one step() advances simulated time
 /// by the control period. Deterministic for a scene and seed.
 ///
@@ -137,8 +154,9 @@ struct SimEvent
 /// next joint positions within velocity and position limits; the grasped device or object
 /// answers with the wrench it would exert at that configuration (quasi-static coupling, so a
 /// stiff seat or end stop stays stable at 2 ms); the joint efforts are gravity plus −Jᵀw plus
-/// joint friction; if one exceeds its hard limit the actuator is overloaded (a damage event),
-/// the arm stops and the goal aborts; else the motion and the device state are committed.
+/// joint friction; if one exceeds its hard limit the actuator is overloaded (part of a damage
+/// episode), the arm stops and the goal aborts; else the motion and the device state are
+/// committed, and the executor judges from the true joint positions whether the goal has arrived.
 /// The compliant base then deflects under the wrench, which moves the real end effector away
 /// from the planned one. Readings get seeded noise and the scheduled faults.
 class Simulator
@@ -211,7 +229,11 @@ public:
   void injectFault(const Fault& fault);
   bool perceptionDropout() const { return faultActive(Fault::Type::PERCEPTION_DROPOUT); }
   bool plannerFailure() const { return faultActive(Fault::Type::PLANNER_FAILURE); }
-  int damageEvents() const { return damage_events_; }
+  /// Damage events: overload episodes (DamageEpisode), not the control steps spent overloaded.
+  int damageEvents() const { return int(damage_episodes_.size()); }
+  const std::vector<DamageEpisode>& damageEpisodes() const { return damage_episodes_; }
+  /// Events in time order. Each damage episode logs one "damage" event when it starts; its text
+  /// names the joint and its peak demand so far and is final when the episode ends.
   const std::vector<SimEvent>& events() const { return events_; }
 
 private:
@@ -231,6 +253,10 @@ private:
   double twistAbout(const Eigen::Quaterniond& now, const Eigen::Vector3d& axis) const;
   void updateReading();
   void log(const std::string& type, const std::string& text);
+  /// Starts or extends the damage episode for this step's overloaded `demand`.
+  void recordOverload(const Eigen::VectorXd& demand);
+  void endDamageEpisode();
+  static std::string describe(const DamageEpisode& episode);
 
   SceneConfig config_;
   CompliantBase base_;
@@ -259,7 +285,8 @@ private:
   JointReading reading_;
   std::vector<Fault> faults_;
   std::vector<bool> fault_started_;
-  int damage_events_ = 0;
+  std::vector<DamageEpisode> damage_episodes_;
+  size_t damage_event_index_ = 0;  ///< the ongoing episode's "damage" entry in events_
   std::vector<SimEvent> events_;
 };
 
