@@ -155,12 +155,12 @@ void TrajectoryExecutor::setpoint(double now_s, Eigen::VectorXd& q_des, Eigen::V
 
 void TrajectoryExecutor::observe(double now_s, const Eigen::VectorXd& q_rad)
 {
+  if (size_t(q_rad.size()) != model_->dof())
+    throw std::invalid_argument("trajectory executor: observe() got " + std::to_string(q_rad.size()) +
+                                " joint positions for an arm of " + std::to_string(model_->dof()) + " joints");
   if (state_ != State::RUNNING)
     return;
   const Eigen::VectorXd& goal = points_.back().q;
-  if (q_rad.size() != goal.size())
-    throw std::invalid_argument("trajectory executor: observe() got " + std::to_string(q_rad.size()) +
-                                " joint positions for an arm of " + std::to_string(goal.size()) + " joints");
   const double since_end_s = now_s - start_s_ - points_.back().time_from_start_s;
   if (since_end_s < 0.0)
     return;  // the setpoint is still on its way

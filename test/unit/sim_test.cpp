@@ -8,7 +8,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
+#include <stdexcept>
 
 #include "adaptive_bt/sim/scene.h"
 #include "adaptive_bt/sim/simulator.h"
@@ -309,7 +311,10 @@ TEST(Simulator, OverloadIsADamageEventAndStopsTheArm)
   // Far past closed: the wall would need more than joint6's 30 N·m.
   ASSERT_EQ(rig.twistWrist(-0.5, 1.0), "");
   rig.sim->stepFor(1.2);
-  EXPECT_GE(rig.sim->damageEvents(), 1);
+  EXPECT_EQ(rig.sim->damageEvents(), 1);  // the arm stopped: the overload lasted one step
+  ASSERT_EQ(rig.sim->damageEpisodes().size(), 1u);
+  EXPECT_EQ(rig.sim->damageEpisodes()[0].joint, "joint6");
+  EXPECT_FALSE(rig.sim->damageEpisodes()[0].ongoing());
   EXPECT_EQ(rig.sim->executor().state(), TrajectoryExecutor::State::ABORTED);
   EXPECT_THAT(rig.sim->executor().abortReason(), HasSubstr("joint6 overloaded"));
   const Eigen::VectorXd q_stop = rig.sim->q();
@@ -321,34 +326,54 @@ TEST(Simulator, OverloadIsADamageEventAndStopsTheArm)
   EXPECT_TRUE(logged);
 }
 
+namespace
+{
+/// A 12 kg case of water at the tool in the "forward" pose: held, it needs more than the hard
+/// limits of joint2, joint3 and joint4 at rest, so every step it is held is overloaded. The base
+/// is rigid so that a released case stays between the jaws and can be picked up again.
+struct HeavyCaseScene
+{
+  SceneConfig scene;
+  Eigen::VectorXd static_demand_nm;  ///< the arm's statics holding it, per joint
+
+  HeavyCaseScene()
+  {
+    scene.sensors.grasp_offset_m = 0.0;
+    scene.base.linear_compliance_m_per_n = 0.0;
+    scene.base.angular_compliance_rad_per_nm = 0.0;
+    Simulator probe(scene);
+    const ArmModel& arm = probe.arm();
+    GroceryParams water;
+    water.name = "water_case";
+    water.mass_kg = 12.0;
+    water.width_m = 0.07;
+    const Eigen::Vector3d gravity_base = probe.armBaseWorld().linear().transpose() * Eigen::Vector3d(0, 0, -9.81);
+    Vector6d weight;
+    weight << water.mass_kg * gravity_base, Eigen::Vector3d::Zero();
+    static_demand_nm = arm.gravityTorques(probe.q(), gravity_base) +
+                       arm.externalWrenchTorques(probe.q(), weight, arm.toolPose(probe.q()).translation());
+    scene.items.push_back(
+        { water, Eigen::Translation3d(probe.plannedToolPoseWorld().translation()) * Eigen::Quaterniond::Identity() });
+  }
+
+  /// The joints whose hard limit the static demand exceeds.
+  std::vector<std::string> overloadedJoints() const
+  {
+    const ArmModel arm = ArmModel::z1();
+    std::vector<std::string> names;
+    for (size_t i = 0; i < arm.dof(); ++i)
+      if (std::fabs(static_demand_nm[Eigen::Index(i)]) > arm.joints()[i].effort_limit_nm)
+        names.push_back(arm.joints()[i].name);
+    return names;
+  }
+};
+}  // namespace
+
 TEST(Simulator, AnOverloadEpisodeIsOneDamageEventHoweverManyStepsItLasts)
 {
-  // A 12 kg case of water held at the tool in the "forward" pose needs more than the hard
-  // limits of joint2, joint3 and joint4 at rest (the arm's statics, checked here), so every
-  // step it is held is overloaded. The base is rigid so that the released case stays between
-  // the jaws and can be picked up again.
-  SceneConfig scene;
-  scene.sensors.grasp_offset_m = 0.0;
-  scene.base.linear_compliance_m_per_n = 0.0;
-  scene.base.angular_compliance_rad_per_nm = 0.0;
-  Simulator probe(scene);
-  const ArmModel& arm = probe.arm();
-  GroceryParams water;
-  water.name = "water_case";
-  water.mass_kg = 12.0;
-  water.width_m = 0.07;
-  const Eigen::Vector3d gravity_base = probe.armBaseWorld().linear().transpose() * Eigen::Vector3d(0, 0, -9.81);
-  Vector6d weight;
-  weight << water.mass_kg * gravity_base, Eigen::Vector3d::Zero();
-  const Eigen::VectorXd demand = arm.gravityTorques(probe.q(), gravity_base) +
-                                 arm.externalWrenchTorques(probe.q(), weight, arm.toolPose(probe.q()).translation());
-  std::vector<std::string> overloaded;
-  for (size_t i = 0; i < arm.dof(); ++i)
-    if (std::fabs(demand[Eigen::Index(i)]) > arm.joints()[i].effort_limit_nm)
-      overloaded.push_back(arm.joints()[i].name);
-  ASSERT_EQ(overloaded, (std::vector<std::string> { "joint2", "joint3", "joint4" }));
-  scene.items.push_back(
-      { water, Eigen::Translation3d(probe.plannedToolPoseWorld().translation()) * Eigen::Quaterniond::Identity() });
+  const HeavyCaseScene heavy;
+  ASSERT_EQ(heavy.overloadedJoints(), (std::vector<std::string> { "joint2", "joint3", "joint4" }));
+  const SceneConfig& scene = heavy.scene;
 
   Simulator sim(scene);
   sim.commandGripper(true, 10.0);
@@ -374,6 +399,56 @@ TEST(Simulator, AnOverloadEpisodeIsOneDamageEventHoweverManyStepsItLasts)
   EXPECT_NEAR(damage[1].time_s, 0.6, 1.5 * sim.dt());
   for (const auto& e : damage)
     EXPECT_THAT(e.text, HasSubstr("joint3 overloaded: peak"));
+}
+
+TEST(Simulator, ADamageEpisodeRecordsItsJointsAndPeakAndAbortsGoalsStartedDuringIt)
+{
+  const HeavyCaseScene heavy;
+  Simulator sim(heavy.scene);
+  sim.commandGripper(true, 10.0);
+  sim.stepFor(0.3);
+  ASSERT_EQ(sim.damageEpisodes().size(), 1u);
+  {
+    const DamageEpisode& e = sim.damageEpisodes()[0];
+    EXPECT_TRUE(e.ongoing());
+    EXPECT_NEAR(e.start_s, 0.0, 1e-9);
+    // joint3 is loaded furthest beyond its limit (66 of 30 N·m; joint2 62 of 60, joint4 35 of
+    // 30), and the peak is what the statics say it takes to hold the case still.
+    EXPECT_EQ(e.joint, "joint3");
+    EXPECT_NEAR(e.peak_demand_nm, std::fabs(heavy.static_demand_nm[2]), 1e-6);
+    EXPECT_DOUBLE_EQ(e.limit_nm, 30.0);
+    EXPECT_EQ(e.overloaded_joints, heavy.overloadedJoints());
+  }
+  // A goal started while the arm is overloaded aborts at once. Its first step would swing the
+  // 12 kg case at about 7 m/s² (the servo's acceleration limit at 0.47 m), more than joint1 can
+  // deliver: a joint overloading during the episode joins it, it is not a new one.
+  Eigen::VectorXd q = sim.q();
+  q[0] += 0.2;
+  ASSERT_EQ(sim.startTrajectory({ { q, 1.0 } }), "");
+  sim.step();
+  EXPECT_EQ(sim.executor().state(), TrajectoryExecutor::State::ABORTED);
+  EXPECT_THAT(sim.executor().abortReason(), HasSubstr("joint3 overloaded"));
+  sim.stepFor(0.2);
+  const double release_s = sim.now();
+  sim.commandGripper(false, 10.0);
+  sim.step();
+
+  ASSERT_EQ(sim.damageEpisodes().size(), 1u);
+  const DamageEpisode& e = sim.damageEpisodes()[0];
+  EXPECT_FALSE(e.ongoing());
+  EXPECT_NEAR(e.end_s, release_s, 1e-9);  // the first step without the case
+  EXPECT_EQ(e.joint, "joint3");
+  EXPECT_EQ(e.overloaded_joints, (std::vector<std::string> { "joint2", "joint3", "joint4", "joint1" }));
+  int damage_logged = 0;
+  for (const auto& ev : sim.events())
+    if (ev.type == "damage")
+    {
+      ++damage_logged;
+      EXPECT_THAT(ev.text, HasSubstr("joint3 overloaded: peak " + std::to_string(e.peak_demand_nm)));
+      EXPECT_THAT(ev.text, HasSubstr("overloaded joints: joint2 joint3 joint4 joint1"));
+      EXPECT_THAT(ev.text, HasSubstr("lasted " + std::to_string(e.end_s - e.start_s) + " s"));
+    }
+  EXPECT_EQ(damage_logged, 1);
 }
 
 TEST(Simulator, BaseDeviationGrowsWithWrenchAndReach)
@@ -652,6 +727,84 @@ TEST(TrajectoryExecutor, AbortsWithTheReasonWhenTheArmHasNotArrivedHalfASecondAf
   EXPECT_THAT(sim.executor().abortReason(), HasSubstr("joint1"));
   EXPECT_THAT(sim.executor().abortReason(), ::testing::Not(HasSubstr("joint2")));  // only joints out of tolerance
   EXPECT_LT(sim.executor().progress(sim.now()), 1.0);
+}
+
+TEST(TrajectoryExecutor, ArrivalCriteriaAreConfigurableAndJudgedOnTheGivenPositions)
+{
+  const ArmModel arm = ArmModel::z1();
+  const Eigen::VectorXd q0 = forward();
+  Eigen::VectorXd goal = q0;
+  goal[0] += 0.3;
+  Eigen::VectorXd q_des, qd_des;
+  EXPECT_DOUBLE_EQ(TrajectoryExecutor(arm).arrivalCriteria().tolerance_rad, 0.01);
+  EXPECT_DOUBLE_EQ(TrajectoryExecutor(arm).arrivalCriteria().settle_timeout_s, 0.5);
+
+  TrajectoryExecutor ex(arm, { 0.05, 0.2 });
+  ASSERT_EQ(ex.start({ { goal, 1.0 } }, q0, 10.0), "");
+  // At the goal before its time: not done, the setpoint is still on its way.
+  ex.observe(10.5, goal);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::RUNNING);
+  Eigen::VectorXd q = goal;
+  q[0] -= 0.06;  // outside 0.05
+  ex.observe(11.0, q);
+  ex.observe(11.19, q);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::RUNNING);
+  // While it settles the setpoint holds the final point.
+  ex.setpoint(11.19, q_des, qd_des);
+  EXPECT_EQ(q_des, goal);
+  EXPECT_EQ(qd_des, Eigen::VectorXd::Zero(6));
+  EXPECT_LT(ex.progress(11.19), 1.0);
+  EXPECT_GT(ex.progress(11.19), 0.999);
+  q[0] = goal[0] - 0.04;  // inside 0.05, outside the default 0.01
+  ex.observe(11.195, q);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::SUCCEEDED);
+  EXPECT_DOUBLE_EQ(ex.progress(11.195), 1.0);
+
+  // Not there 0.2 s after the end: aborted, naming the joints out of tolerance (a NaN is).
+  ASSERT_EQ(ex.start({ { goal, 1.0 } }, q0, 20.0), "");
+  q = goal;
+  q[0] -= 0.06;
+  q[4] = std::nan("");
+  q[5] += 0.049;
+  ex.observe(21.19, q);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::RUNNING);
+  ex.observe(21.21, q);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::ABORTED);
+  EXPECT_THAT(ex.abortReason(), HasSubstr("joint1 at "));
+  EXPECT_THAT(ex.abortReason(), HasSubstr("-0.060000 rad from its target"));
+  EXPECT_THAT(ex.abortReason(), HasSubstr("joint5 at "));
+  EXPECT_THAT(ex.abortReason(), HasSubstr("nan rad"));
+  EXPECT_THAT(ex.abortReason(), ::testing::Not(HasSubstr("joint6")));
+  EXPECT_THAT(ex.abortReason(), HasSubstr("tolerance 0.050000 rad"));
+  EXPECT_LT(ex.progress(21.21), 1.0);
+
+  // A cancel while the arm settles (a strategy's condition fired) ends the goal first.
+  ASSERT_EQ(ex.start({ { goal, 1.0 } }, q0, 30.0), "");
+  ex.observe(31.1, q0);
+  ex.cancel();
+  ex.observe(31.3, q0);
+  EXPECT_EQ(ex.state(), TrajectoryExecutor::State::CANCELED);
+
+  EXPECT_THROW(ex.setArrivalCriteria({ 0.0, 0.5 }), std::invalid_argument);
+  EXPECT_THROW(ex.setArrivalCriteria({ 0.01, -1.0 }), std::invalid_argument);
+  EXPECT_THROW(ex.setArrivalCriteria({ std::nan(""), 0.5 }), std::invalid_argument);
+  EXPECT_THROW(ex.observe(31.4, q0.head(5)), std::invalid_argument);
+
+  // From the scene, for the simulator's executor.
+  SceneConfig scene;
+  scene.trajectory_arrival = { 0.05, 0.2 };
+  Simulator sim(scene);
+  EXPECT_DOUBLE_EQ(sim.executor().arrivalCriteria().tolerance_rad, 0.05);
+  scene.trajectory_arrival.settle_timeout_s = std::numeric_limits<double>::infinity();
+  try
+  {
+    Simulator bad(scene);
+    FAIL() << "an infinite settle timeout was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("settle timeout is inf s"));
+  }
 }
 
 TEST(Scene, LoadsTheShippedSceneAndRejectsBadKeys)
