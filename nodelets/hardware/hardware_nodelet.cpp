@@ -579,7 +579,7 @@ private:
       }
       else if (st.state == TrajectoryStatus::State::FAILED || st.state == TrajectoryStatus::State::CANCELED)
       {
-        result.error_code = TrajectoryResult::OVERLOAD;
+        result.error_code = st.not_arrived ? TrajectoryResult::NOT_ARRIVED : TrajectoryResult::OVERLOAD;
         result.error_string = st.message.empty() ? "stopped by the hardware" : st.message;
         outbox.add(trajectory_.finish(GoalOutcome::ABORTED, result, result.error_string));
       }

@@ -95,6 +95,7 @@ TrajectoryStatus SimHardware::trajectoryStatus() const
   s.progress = ex.progress(sim_->now());
   s.peak_effort_nm.assign(ex.peak_effort_nm.data(), ex.peak_effort_nm.data() + ex.peak_effort_nm.size());
   s.message = ex.abortReason();
+  s.not_arrived = ex.abortCause() == sim::TrajectoryExecutor::AbortCause::NOT_ARRIVED;
   return s;
 }
 

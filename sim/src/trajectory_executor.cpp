@@ -98,6 +98,7 @@ std::string TrajectoryExecutor::start(const std::vector<TrajectoryPoint>& points
   start_s_ = now_s;
   state_ = State::RUNNING;
   abort_reason_.clear();
+  abort_cause_ = AbortCause::NONE;
   peak_effort_nm = Eigen::VectorXd::Zero(Eigen::Index(n));
   return "";
 }
@@ -108,12 +109,13 @@ void TrajectoryExecutor::cancel()
     state_ = State::CANCELED;
 }
 
-void TrajectoryExecutor::abort(const std::string& reason)
+void TrajectoryExecutor::abort(const std::string& reason, AbortCause cause)
 {
   if (state_ == State::RUNNING)
   {
     state_ = State::ABORTED;
     abort_reason_ = reason;
+    abort_cause_ = cause;
   }
 }
 
@@ -183,7 +185,7 @@ void TrajectoryExecutor::observe(double now_s, const Eigen::VectorXd& q_rad)
               " rad is " + std::to_string(q_rad[i] - goal[i]) + " rad from its target " + std::to_string(goal[i]) +
               " rad";
   abort("not arrived " + std::to_string(since_end_s) + " s after the trajectory's end: " + late + " (tolerance " +
-        std::to_string(arrival_.tolerance_rad) + " rad per joint)");
+        std::to_string(arrival_.tolerance_rad) + " rad per joint)", AbortCause::NOT_ARRIVED);
 }
 
 }  // namespace adaptive_bt::sim

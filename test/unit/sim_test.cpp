@@ -317,6 +317,7 @@ TEST(Simulator, OverloadIsADamageEventAndStopsTheArm)
   EXPECT_FALSE(rig.sim->damageEpisodes()[0].ongoing());
   EXPECT_EQ(rig.sim->executor().state(), TrajectoryExecutor::State::ABORTED);
   EXPECT_THAT(rig.sim->executor().abortReason(), HasSubstr("joint6 overloaded"));
+  EXPECT_EQ(rig.sim->executor().abortCause(), TrajectoryExecutor::AbortCause::OVERLOAD);
   const Eigen::VectorXd q_stop = rig.sim->q();
   rig.sim->stepFor(0.2);
   EXPECT_LT((rig.sim->q() - q_stop).norm(), 1e-9);  // stays stopped
@@ -724,6 +725,7 @@ TEST(TrajectoryExecutor, AbortsWithTheReasonWhenTheArmHasNotArrivedHalfASecondAf
   EXPECT_NEAR(sim.now(), end_s + 0.5, 1.5 * sim.dt());
   EXPECT_GT(std::fabs(sim.q()[0] - target[0]), 0.3);
   EXPECT_THAT(sim.executor().abortReason(), HasSubstr("not arrived"));
+  EXPECT_EQ(sim.executor().abortCause(), sim::TrajectoryExecutor::AbortCause::NOT_ARRIVED);
   EXPECT_THAT(sim.executor().abortReason(), HasSubstr("joint1"));
   EXPECT_THAT(sim.executor().abortReason(), ::testing::Not(HasSubstr("joint2")));  // only joints out of tolerance
   EXPECT_LT(sim.executor().progress(sim.now()), 1.0);

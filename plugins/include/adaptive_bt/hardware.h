@@ -28,6 +28,8 @@ struct TrajectoryStatus
   double progress = 0.0;
   std::vector<double> peak_effort_nm;
   std::string message;  ///< why it aborted
+  /// FAILED because the arm had not arrived at the final point in time (not an overload).
+  bool not_arrived = false;
 };
 
 /// A frame for tf: `child` relative to `parent`.

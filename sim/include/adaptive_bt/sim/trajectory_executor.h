@@ -63,8 +63,15 @@ public:
   /// Starts `points` at time `now_s` from the arm's current `q_now` (the first segment runs
   /// from q_now). Returns "" when accepted, else why not (the previous goal keeps running).
   std::string start(const std::vector<TrajectoryPoint>& points, const Eigen::VectorXd& q_now, double now_s);
+  /// Why a goal aborted.
+  enum class AbortCause
+  {
+    NONE,
+    OVERLOAD,     ///< a joint's hard effort limit (abort() by the simulator)
+    NOT_ARRIVED,  ///< the arm was not within the tolerance by the settle timeout
+  };
   void cancel();
-  void abort(const std::string& reason);
+  void abort(const std::string& reason, AbortCause cause = AbortCause::OVERLOAD);
 
   /// The setpoint at `now_s` (position and velocity); the final point once its time has passed.
   void setpoint(double now_s, Eigen::VectorXd& q_des, Eigen::VectorXd& qd_des);
@@ -80,6 +87,7 @@ public:
   /// below 1 (at most the largest double below 1), so 1 always means "arrived".
   double progress(double now_s) const;
   const std::string& abortReason() const { return abort_reason_; }
+  AbortCause abortCause() const { return abort_cause_; }
   /// The largest |effort| seen while the goal ran (the simulator reports it), per joint.
   Eigen::VectorXd peak_effort_nm;
 
@@ -90,6 +98,7 @@ private:
   std::vector<TrajectoryPoint> points_;
   double start_s_ = 0.0;
   std::string abort_reason_;
+  AbortCause abort_cause_ = AbortCause::NONE;
 };
 
 const char* toStr(TrajectoryExecutor::State state);
