@@ -457,7 +457,7 @@ int64_t SqliteExperienceStore::beginTrial(const TrialScope& scope)
   return id;
 }
 
-int64_t SqliteExperienceStore::recordAttempt(const AttemptRecord& a)
+int64_t SqliteExperienceStore::insertAttempt(const AttemptRecord& a)
 {
   refreshIfChanged();
   auto task_it = cache_->tasks.find(a.task);
@@ -543,13 +543,13 @@ int64_t SqliteExperienceStore::recordAttempt(const AttemptRecord& a)
   return id;
 }
 
-void SqliteExperienceStore::recordAccounting(int64_t attempt_id, bool counted)
+void SqliteExperienceStore::insertAccounting(int64_t attempt_id, bool counted)
 {
   Statement s(db_, "INSERT INTO attempt_accounting(attempt_id, counted) VALUES(?, ?)", path_);
   s.bind(1, attempt_id).bind(2, int64_t(counted ? 1 : 0)).run();
 }
 
-void SqliteExperienceStore::recordStateOffset(int64_t trial_id, double offset)
+void SqliteExperienceStore::insertStateOffset(int64_t trial_id, double offset)
 {
   if (!std::isfinite(offset))
     throw ExperienceStoreError("experience store " + path_ + ": state offset of trial " + std::to_string(trial_id) +
@@ -563,14 +563,34 @@ void SqliteExperienceStore::recordStateOffset(int64_t trial_id, double offset)
       sd.merged.valid = false;
 }
 
-void SqliteExperienceStore::endTrial(int64_t trial_id, bool success, const std::string& reason, int counted_attempts,
-                                     double duration_s)
+void SqliteExperienceStore::insertTrialResult(int64_t trial_id, const TrialResult& result)
 {
+  const bool success = result.success;
+  const std::string& reason = result.reason;
+  const int counted_attempts = result.counted_attempts;
+  const double duration_s = result.duration_s;
   Statement s(
       db_, "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) VALUES(?, ?, ?, ?, ?)",
       path_);
   s.bind(1, trial_id).bind(2, int64_t(success ? 1 : 0)).bind(3, reason).bind(4, int64_t(counted_attempts));
   s.bind(5, duration_s).run();
+}
+
+int64_t SqliteExperienceStore::commit(const AttemptCommit& c)
+{
+  // Today's behaviour behind the new interface: each part is its own autocommit.
+  int64_t id = 0;
+  if (c.attempt)
+    id = insertAttempt(*c.attempt);
+  if (c.attempt_counted)
+    insertAccounting(id, *c.attempt_counted);
+  for (const auto& d : c.earlier_decisions)
+    insertAccounting(d.attempt_id, d.counted);
+  if (c.state_offset)
+    insertStateOffset(c.trial_id, *c.state_offset);
+  if (c.trial_result)
+    insertTrialResult(c.trial_id, *c.trial_result);
+  return id;
 }
 
 std::vector<EffortBin> SqliteExperienceStore::effortProfile(const ExperienceView& view, const std::string& task,

@@ -35,8 +35,10 @@ ReattemptCause reattemptCauseFromString(const std::string& text);
 /// One sample of the joint-effort trace, indexed by time and by task state.
 struct EffortSample
 {
-  double t_s = 0.0;    ///< seconds since the attempt started
-  double state = 0.0;  ///< task state as measured (raw, before any per-trial offset)
+  double t_s = 0.0;  ///< seconds since the attempt started
+  /// Task state as measured (raw, before any per-trial offset); not recorded when the
+  /// attempt's state is unknown (AttemptRecord::state_known false).
+  double state = 0.0;
   std::vector<double> effort_nm;
 };
 
@@ -62,6 +64,11 @@ struct AttemptRecord
   std::string params;      ///< the strategy instance's parameters, "key=value;..."
   double start_state = 0.0;
   double end_state = 0.0;
+  /// False when the task state was unknown during the attempt (the estimator threw or gave a
+  /// non-finite value). start_state, end_state and every sample's state are then not recorded
+  /// (the store holds NULL for them, flagged by state_known = 0), and the attempt adds nothing
+  /// to effort bins or progress rates. True: every state must be finite.
+  bool state_known = true;
   AttemptOutcome outcome = AttemptOutcome::STRATEGY_FAILED;
   std::string ended_by;  ///< the condition that ended it, or "" when none did
   std::string reason;    ///< human-readable

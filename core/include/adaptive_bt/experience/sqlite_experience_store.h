@@ -46,11 +46,7 @@ public:
                    const std::vector<std::string>& joint_names) override;
   std::vector<std::string> jointNames(const std::string& task) const override;
   int64_t beginTrial(const TrialScope& scope) override;
-  int64_t recordAttempt(const AttemptRecord& attempt) override;
-  void recordAccounting(int64_t attempt_id, bool counted) override;
-  void recordStateOffset(int64_t trial_id, double offset) override;
-  void endTrial(int64_t trial_id, bool success, const std::string& reason, int counted_attempts,
-                double duration_s) override;
+  int64_t commit(const AttemptCommit& commit) override;
   std::vector<EffortBin> effortProfile(const ExperienceView& view, const std::string& task, const std::string& strategy,
                                        double state_lo, double state_hi) const override;
   StrategyProgress progress(const ExperienceView& view, const std::string& task,
@@ -69,6 +65,10 @@ private:
   void createOrCheckSchema();
   void refreshIfChanged() const;
   void loadCache() const;
+  int64_t insertAttempt(const AttemptRecord& attempt);
+  void insertAccounting(int64_t attempt_id, bool counted);
+  void insertStateOffset(int64_t trial_id, double offset);
+  void insertTrialResult(int64_t trial_id, const TrialResult& result);
 
   std::string path_;
   Options options_;
