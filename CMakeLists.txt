@@ -61,7 +61,8 @@ target_link_libraries(adaptive_bt_core PRIVATE tinyxml2::tinyxml2)
 # The experience store (SQLite stays private to it).
 add_library(adaptive_bt_experience
   core/src/experience/attempt_record.cpp
-  core/src/experience/sqlite_experience_store.cpp)
+  core/src/experience/sqlite_experience_store.cpp
+  core/src/experience/sqlite_schema.cpp)
 target_link_libraries(adaptive_bt_experience PUBLIC adaptive_bt_core PRIVATE SQLite::SQLite3)
 
 #-------------------------------------------------------------------------------------- sim

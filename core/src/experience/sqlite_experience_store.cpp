@@ -3,130 +3,62 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <cstring>
-#include <limits>
 #include <map>
+#include <random>
 #include <set>
+#include <thread>
 #include <utility>
 
 #include "adaptive_bt/core/basic_types.h"
+#include "sqlite_schema.h"
+#include "sqlite_statement.h"
 
 namespace adaptive_bt
 {
+using sqlite_store::Statement;
+using sqlite_store::StoreBusy;
+
 namespace
 {
-// One prepared statement, finalized on scope exit.
-class Statement
+int64_t binOf(double state, double width)
 {
-public:
-  Statement(sqlite3* db, const char* sql, const std::string& path) : db_(db), path_(path)
-  {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
-      throw ExperienceStoreError("experience store " + path + ": cannot prepare '" + sql + "': " + sqlite3_errmsg(db));
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
+  // Clamped so that a huge (finite) state cannot overflow the integer bin index.
+  constexpr double kLimit = 4.0e18;
+  return int64_t(std::clamp(std::floor(state / width), -kLimit, kLimit));
+}
 
-  Statement& bind(int i, int64_t v)
-  {
-    check(sqlite3_bind_int64(stmt_, i, v));
-    return *this;
-  }
-  Statement& bind(int i, double v)
-  {
-    check(sqlite3_bind_double(stmt_, i, v));
-    return *this;
-  }
-  Statement& bind(int i, const std::string& v)
-  {
-    check(sqlite3_bind_text(stmt_, i, v.data(), int(v.size()), SQLITE_TRANSIENT));
-    return *this;
-  }
-  Statement& bindBlob(int i, const void* data, size_t size)
-  {
-    // A null pointer would bind SQL NULL; an empty vector is an empty blob.
-    static const char kEmpty = 0;
-    check(sqlite3_bind_blob(stmt_, i, size ? data : &kEmpty, int(size), SQLITE_TRANSIENT));
-    return *this;
-  }
-  /// True while rows come; throws on an error.
-  bool step()
-  {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW)
-      return true;
-    if (rc == SQLITE_DONE)
-      return false;
-    throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
-  }
-  void run()
-  {
-    while (step())
-    {
-    }
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  void reset()
-  {
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  int64_t int64(int col) const { return sqlite3_column_int64(stmt_, col); }
-  double real(int col) const { return sqlite3_column_double(stmt_, col); }
-  std::string text(int col) const
-  {
-    const unsigned char* t = sqlite3_column_text(stmt_, col);
-    return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
-  }
-  std::vector<double> doubles(int col) const
-  {
-    const void* blob = sqlite3_column_blob(stmt_, col);
-    const int bytes = sqlite3_column_bytes(stmt_, col);
-    std::vector<double> v(size_t(bytes) / sizeof(double));
-    if (!v.empty())
-      std::memcpy(v.data(), blob, v.size() * sizeof(double));
-    return v;
-  }
+/// The pause before try `n + 1` of something SQLite reported busy: 2 ms doubling up to
+/// 256 ms, with ±50 % jitter so that writers that collided once do not collide again in step.
+std::chrono::microseconds busyPause(int n)
+{
+  static thread_local std::minstd_rand rng(std::random_device {}());
+  const double base_us = 2000.0 * double(1 << std::min(n - 1, 7));
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  return std::chrono::microseconds(int64_t(base_us * jitter(rng)));
+}
 
-private:
-  void check(int rc)
-  {
-    if (rc != SQLITE_OK)
-      throw ExperienceStoreError("experience store " + path_ + ": cannot bind a value: " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  const std::string& path_;
-};
+std::string joinNames(const std::vector<std::string>& names)
+{
+  std::string joined;
+  for (const auto& n : names)
+    joined += (joined.empty() ? "" : ";") + n;
+  return joined;
+}
 
-const char* const kSchema = R"SQL(
-CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE tasks(task TEXT PRIMARY KEY, state_bin_width REAL NOT NULL, joint_names TEXT NOT NULL);
-CREATE TABLE trials(id INTEGER PRIMARY KEY, run TEXT NOT NULL, task TEXT NOT NULL, ablation TEXT NOT NULL,
-                    device_instance TEXT NOT NULL, seed INTEGER NOT NULL, trial_index INTEGER NOT NULL,
-                    started_utc TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));
-CREATE TABLE trial_results(trial_id INTEGER PRIMARY KEY REFERENCES trials(id), success INTEGER NOT NULL,
-                           reason TEXT NOT NULL, counted_attempts INTEGER NOT NULL, duration_s REAL NOT NULL);
-CREATE TABLE state_offsets(trial_id INTEGER PRIMARY KEY REFERENCES trials(id), offset REAL NOT NULL);
-CREATE TABLE attempts(id INTEGER PRIMARY KEY, trial_id INTEGER NOT NULL REFERENCES trials(id),
-                      attempt_index INTEGER NOT NULL, task TEXT NOT NULL, strategy TEXT NOT NULL,
-                      parameter REAL NOT NULL, params TEXT NOT NULL, start_state REAL NOT NULL,
-                      end_state REAL NOT NULL, outcome TEXT NOT NULL, ended_by TEXT NOT NULL,
-                      reason TEXT NOT NULL, cause TEXT NOT NULL, started_at_s REAL NOT NULL,
-                      duration_s REAL NOT NULL, sample_count INTEGER NOT NULL);
-CREATE INDEX attempts_by_task_strategy ON attempts(task, strategy, trial_id);
-CREATE INDEX attempts_by_trial ON attempts(trial_id, attempt_index);
-CREATE TABLE attempt_accounting(attempt_id INTEGER PRIMARY KEY REFERENCES attempts(id), counted INTEGER NOT NULL);
-CREATE TABLE samples(attempt_id INTEGER NOT NULL, seq INTEGER NOT NULL, t_s REAL NOT NULL, state REAL NOT NULL,
-                     effort BLOB NOT NULL, PRIMARY KEY(attempt_id, seq)) WITHOUT ROWID;
-CREATE TABLE effort_bins(attempt_id INTEGER NOT NULL, bin INTEGER NOT NULL, samples INTEGER NOT NULL,
-                         max_abs_effort BLOB NOT NULL, PRIMARY KEY(attempt_id, bin)) WITHOUT ROWID;
-)SQL";
+std::vector<std::string> splitNames(const std::string& joined)
+{
+  std::vector<std::string> names;
+  if (!joined.empty())
+    for (StringView n : splitString(joined, ';'))
+      names.emplace_back(n);
+  return names;
+}
 
-struct BinMax
+}  // namespace
+
+struct SqliteExperienceStore::BinMax
 {
   std::vector<double> max_abs;
   uint64_t samples = 0;
@@ -141,13 +73,6 @@ struct BinMax
     samples += n;
   }
 };
-
-int64_t binOf(double state, double width)
-{
-  return int64_t(std::floor(state / width));
-}
-
-}  // namespace
 
 struct SqliteExperienceStore::Cache
 {
@@ -172,10 +97,8 @@ struct SqliteExperienceStore::Cache
   bool loaded = false;
   int64_t data_version = -1;
   std::map<std::string, TaskInfo> tasks;
-  std::map<int64_t, std::string> trial_task;
   std::map<int64_t, double> offsets;
   std::map<std::pair<std::string, std::string>, StrategyData> data;
-  ExperienceCounts counts;
 
   double offsetOf(int64_t trial) const
   {
@@ -183,11 +106,13 @@ struct SqliteExperienceStore::Cache
     return it == offsets.end() ? 0.0 : it->second;
   }
 
-  void addProgress(StrategyProgress& p, AttemptOutcome outcome, ReattemptCause cause, double duration_s,
-                   double progress_abs)
+  static void addProgress(StrategyProgress& p, AttemptOutcome outcome, ReattemptCause cause, bool state_known,
+                          double duration_s, double progress_abs)
   {
-    if (outcome == AttemptOutcome::TASK_COMPLETE || outcome == AttemptOutcome::STRATEGY_FINISHED ||
-        (outcome == AttemptOutcome::CONDITION_FIRED && cause == ReattemptCause::REGRASP))
+    if (!state_known)
+      p.unknown_state_attempts++;
+    else if (outcome == AttemptOutcome::TASK_COMPLETE || outcome == AttemptOutcome::STRATEGY_FINISHED ||
+             (outcome == AttemptOutcome::CONDITION_FIRED && cause == ReattemptCause::REGRASP))
     {
       p.productive_attempts++;
       p.productive_duration_s += duration_s;
@@ -221,6 +146,9 @@ SqliteExperienceStore::SqliteExperienceStore(const std::string& path) : SqliteEx
 SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Options& options)
     : path_(path), options_(options), cache_(std::make_unique<Cache>())
 {
+  if (options.busy_timeout_ms < 0 || options.busy_retries < 0)
+    throw error("busy_timeout_ms and busy_retries must not be negative, got " +
+                std::to_string(options.busy_timeout_ms) + " and " + std::to_string(options.busy_retries));
   const int flags = options.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK)
   {
@@ -233,7 +161,7 @@ SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Opti
   sqlite3_extended_result_codes(db_, 1);
   try
   {
-    createOrCheckSchema();
+    openSchema();
   }
   catch (...)
   {
@@ -250,89 +178,193 @@ SqliteExperienceStore::~SqliteExperienceStore()
     sqlite3_close(db_);
 }
 
+ExperienceStoreError SqliteExperienceStore::error(const std::string& what) const
+{
+  return ExperienceStoreError("experience store " + path_ + ": " + what);
+}
+
 void SqliteExperienceStore::exec(const char* sql) const
 {
-  char* err = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK)
+  sqlite_store::execSql(db_, path_, sql);
+}
+
+void SqliteExperienceStore::transaction(TransactionKind kind, const char* what, const std::function<void()>& body) const
+{
+  if (!sqlite3_get_autocommit(db_))
   {
-    std::string msg = err ? err : sqlite3_errmsg(db_);
-    sqlite3_free(err);
-    throw ExperienceStoreError("experience store " + path_ + ": " + msg);
+    body();  // part of the transaction already open
+    return;
+  }
+  auto rollback = [this]
+  {
+    if (!sqlite3_get_autocommit(db_))  // SQLite may have rolled back by itself already
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  };
+  for (int n = 1;; ++n)
+  {
+    try
+    {
+      // IMMEDIATE takes the write lock first, waiting in the busy handler: a deferred
+      // transaction that read first would fail at once (SQLITE_BUSY_SNAPSHOT) when another
+      // writer committed in between, without waiting.
+      exec(kind == TransactionKind::WRITE ? "BEGIN IMMEDIATE" : "BEGIN");
+      body();
+      exec("COMMIT");
+      return;
+    }
+    catch (const StoreBusy& e)
+    {
+      rollback();
+      if (n > options_.busy_retries)
+        throw error(std::string(what) + ": another connection kept the store locked through " + std::to_string(n) +
+                    " tries, each waiting up to " + std::to_string(options_.busy_timeout_ms) + " ms (" + e.what() +
+                    "); raise Options::busy_timeout_ms or busy_retries, or find the process that holds it");
+      std::this_thread::sleep_for(busyPause(n));
+    }
+    catch (...)
+    {
+      rollback();
+      throw;
+    }
   }
 }
 
-void SqliteExperienceStore::createOrCheckSchema()
+void SqliteExperienceStore::openSchema()
 {
   int version = 0;
-  {
-    // The first read of a file that is not a database fails here ("file is not a database").
-    sqlite3_stmt* stmt = nullptr;
-    if (sqlite3_prepare_v2(db_, "PRAGMA user_version", -1, &stmt, nullptr) != SQLITE_OK ||
-        sqlite3_step(stmt) != SQLITE_ROW)
-    {
-      const std::string msg = sqlite3_errmsg(db_);
-      sqlite3_finalize(stmt);
-      throw ExperienceStoreError("experience store " + path_ + " cannot be read: " + msg +
-                                 " (is it an adaptive_bt experience store? it may be corrupt)");
-    }
-    version = sqlite3_column_int(stmt, 0);
-    sqlite3_finalize(stmt);
-  }
+  int64_t objects = 0;
+  transaction(TransactionKind::READ, "reading the schema version",
+              [&]
+              {
+                // The first read of a file that is not a database fails here ("file is not a database").
+                sqlite3_stmt* stmt = nullptr;
+                int rc = sqlite3_prepare_v2(db_, "PRAGMA user_version", -1, &stmt, nullptr);
+                if (rc == SQLITE_OK)
+                  rc = sqlite3_step(stmt);
+                if (rc != SQLITE_ROW)
+                {
+                  const std::string msg = sqlite3_errmsg(db_);
+                  sqlite3_finalize(stmt);
+                  sqlite_store::throwSqlite(rc, "experience store " + path_ + " cannot be read: " + msg +
+                                                    " (is it an adaptive_bt experience store? it may be corrupt)");
+                }
+                version = sqlite3_column_int(stmt, 0);
+                sqlite3_finalize(stmt);
+                Statement s(db_, "SELECT count(*) FROM sqlite_master", path_);
+                if (s.step())
+                  objects = s.int64(0);
+              });
+  version_at_open_ = version;
   if (version > kSchemaVersion)
     throw ExperienceStoreError("experience store " + path_ + " has schema version " + std::to_string(version) +
                                ", newer than this build reads (" + std::to_string(kSchemaVersion) +
                                "); use a newer adaptive_bt or another file");
-  if (version == 0)
+  if (version == 0 && objects != 0)
+    throw ExperienceStoreError("experience store " + path_ +
+                               " is an SQLite database but not an adaptive_bt experience store (no schema version)");
+  if (options_.read_only)
   {
-    // Either a new file or an SQLite file of someone else's.
-    int tables = 0;
-    {
-      Statement s(db_, "SELECT count(*) FROM sqlite_master", path_);
-      if (s.step())
-        tables = int(s.int64(0));
-    }
-    if (tables != 0)
-      throw ExperienceStoreError("experience store " + path_ +
-                                 " is an SQLite database but not an adaptive_bt experience store (no schema version)");
-    if (options_.read_only)
+    if (version == 0)
       throw ExperienceStoreError("experience store " + path_ + " is empty (no schema); nothing to read");
-    exec("PRAGMA journal_mode=WAL");
-    exec("BEGIN IMMEDIATE");
-    try
-    {
-      exec(kSchema);
-      exec("INSERT INTO meta(key, value) VALUES('created_by', 'adaptive_bt'), ('schema_version', '1')");
-      exec("PRAGMA user_version=1");
-      exec("COMMIT");
-    }
-    catch (...)
-    {
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-      throw;
-    }
+    if (version < kSchemaVersion)
+      throw ExperienceStoreError("experience store " + path_ + " has schema version " + std::to_string(version) +
+                                 " (from before unknown task states); this build reads version " +
+                                 std::to_string(kSchemaVersion) +
+                                 " and does not change a file it opens read-only. Migrate it once with "
+                                 "`experience migrate " +
+                                 path_ + "` (or open it writable, which migrates it); the file is unchanged");
   }
-  else if (!options_.read_only)
+  else
   {
-    exec("PRAGMA journal_mode=WAL");
+    if (version < kSchemaVersion)
+      createOrMigrateSchema();
+    switchToWal();
   }
   exec(options_.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
   exec("PRAGMA foreign_keys=ON");
 }
 
+void SqliteExperienceStore::createOrMigrateSchema()
+{
+  // The migration drops and rebuilds tables that foreign keys refer to; the pragma is a no-op
+  // inside a transaction, so it is set before.
+  exec("PRAGMA foreign_keys=OFF");
+  transaction(TransactionKind::WRITE, "creating or migrating the schema",
+              [&]
+              {
+                // Read again under the write lock: another process may have created or migrated
+                // the file since it was first read (two sim_demo runs started together).
+                Statement v(db_, "SELECT (SELECT user_version FROM pragma_user_version), count(*) FROM sqlite_master",
+                            path_);
+                v.step();
+                const int version = int(v.int64(0));
+                const int64_t objects = v.int64(1);
+                v.reset();
+                version_at_open_ = version;
+                if (version == kSchemaVersion)
+                  return;
+                if (version == 0 && objects == 0)
+                  sqlite_store::createSchema(db_, path_);
+                else if (version == 1)
+                  sqlite_store::migrateFromVersion1(db_, path_);
+                else
+                  throw ExperienceStoreError("experience store " + path_ + " has schema version " +
+                                             std::to_string(version) + ", which this build cannot open (it reads " +
+                                             std::to_string(kSchemaVersion) + " and migrates 1)");
+              });
+}
+
+void SqliteExperienceStore::switchToWal()
+{
+  if (path_.empty() || path_ == ":memory:")
+    return;  // a temporary or in-memory database has no WAL
+  // The journal mode is a property of the file: after the first switch the query finds "wal"
+  // and takes no lock. The switch itself needs every other connection out of the file, and
+  // SQLite does not call the busy handler for it (it fails at once with SQLITE_BUSY, or keeps
+  // the old mode): it is retried here, for as long as the busy timeout would have waited.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.busy_timeout_ms);
+  std::string mode;
+  for (int n = 1;; ++n)
+  {
+    try
+    {
+      // Each statement is finished before the next: an unfinished one counts as an open
+      // transaction, inside which the mode cannot change.
+      for (const char* sql : { "PRAGMA journal_mode", "PRAGMA journal_mode=WAL" })
+      {
+        Statement s(db_, sql, path_);
+        if (s.step())
+          mode = s.text(0);
+        s.reset();
+        if (mode == "wal")
+          return;
+      }
+    }
+    catch (const StoreBusy&)
+    {
+    }
+    if (std::chrono::steady_clock::now() >= deadline)
+      throw error("cannot switch to the WAL journal: another connection kept the file locked for " +
+                  std::to_string(options_.busy_timeout_ms) + " ms (journal mode still '" + mode + "' after " +
+                  std::to_string(n) + " tries)");
+    std::this_thread::sleep_for(busyPause(n));
+  }
+}
+
 void SqliteExperienceStore::refreshIfChanged() const
 {
-  // Called before every query: the prepared statement is kept (preparing costs microseconds).
+  // Called before every query, so it stays one step of a kept statement (preparing costs
+  // microseconds); a changed version reloads in a read transaction of its own.
   if (!data_version_stmt_ &&
       sqlite3_prepare_v2(db_, "PRAGMA data_version", -1, &data_version_stmt_, nullptr) != SQLITE_OK)
-    throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
-  int64_t version = 0;
+    throw error(sqlite3_errmsg(db_));
   const int rc = sqlite3_step(data_version_stmt_);
-  if (rc == SQLITE_ROW)
-    version = sqlite3_column_int64(data_version_stmt_, 0);
+  const int64_t version = rc == SQLITE_ROW ? sqlite3_column_int64(data_version_stmt_, 0) : -1;
   sqlite3_reset(data_version_stmt_);
-  if (rc != SQLITE_ROW)
-    throw ExperienceStoreError("experience store " + path_ + ": " + sqlite3_errmsg(db_));
-  if (!cache_->loaded || version != cache_->data_version)
+  if (rc != SQLITE_ROW && !sqlite_store::isBusy(rc))
+    throw error(sqlite3_errmsg(db_));
+  // Busy: reload anyway, through the transaction's retries.
+  if (rc != SQLITE_ROW || !cache_->loaded || version != cache_->data_version)
   {
     loadCache();
     cache_->data_version = version;
@@ -342,59 +374,47 @@ void SqliteExperienceStore::refreshIfChanged() const
 void SqliteExperienceStore::loadCache() const
 {
   Cache fresh;
-  {
-    Statement s(db_, "SELECT task, state_bin_width, joint_names FROM tasks", path_);
-    while (s.step())
-    {
-      std::vector<std::string> names;
-      const std::string joined = s.text(2);
-      if (!joined.empty())
-        for (StringView n : splitString(joined, ';'))
-          names.emplace_back(n);
-      fresh.tasks[s.text(0)] = { s.real(1), std::move(names) };
-    }
-  }
-  {
-    Statement s(db_, "SELECT id, task FROM trials", path_);
-    while (s.step())
-      fresh.trial_task[s.int64(0)] = s.text(1);
-    fresh.counts.trials = fresh.trial_task.size();
-  }
-  {
-    Statement s(db_, "SELECT trial_id, offset FROM state_offsets", path_);
-    while (s.step())
-      fresh.offsets[s.int64(0)] = s.real(1);
-  }
-  std::map<int64_t, std::pair<int64_t, std::pair<std::string, std::string>>> attempt_keys;
-  {
-    Statement s(db_,
-                "SELECT id, trial_id, task, strategy, outcome, cause, duration_s, abs(end_state - start_state), "
-                "sample_count FROM attempts",
-                path_);
-    while (s.step())
-    {
-      const int64_t id = s.int64(0);
-      const int64_t trial = s.int64(1);
-      auto key = std::make_pair(s.text(2), s.text(3));
-      auto& sd = fresh.data[key];
-      fresh.addProgress(sd.progress[trial], attemptOutcomeFromString(s.text(4)), reattemptCauseFromString(s.text(5)),
-                        s.real(6), s.real(7));
-      attempt_keys[id] = { trial, key };
-      fresh.counts.attempts++;
-      fresh.counts.samples += uint64_t(s.int64(8));
-    }
-  }
-  {
-    Statement s(db_, "SELECT attempt_id, bin, samples, max_abs_effort FROM effort_bins", path_);
-    while (s.step())
-    {
-      auto it = attempt_keys.find(s.int64(0));
-      if (it == attempt_keys.end())
-        continue;
-      auto& sd = fresh.data[it->second.second];
-      sd.raw_bins[it->second.first][s.int64(1)].merge(s.doubles(3), uint64_t(s.int64(2)));
-    }
-  }
+  transaction(TransactionKind::READ, "loading the summaries",
+              [&]
+              {
+                fresh = Cache();
+                {
+                  Statement s(db_, "SELECT task, state_bin_width, joint_names FROM tasks", path_);
+                  while (s.step())
+                    fresh.tasks[s.text(0)] = { s.real(1), splitNames(s.text(2)) };
+                }
+                {
+                  Statement s(db_, "SELECT trial_id, offset FROM state_offsets", path_);
+                  while (s.step())
+                    fresh.offsets[s.int64(0)] = s.real(1);
+                }
+                std::map<int64_t, std::pair<int64_t, std::pair<std::string, std::string>>> attempt_keys;
+                {
+                  Statement s(db_,
+                              "SELECT id, trial_id, task, strategy, outcome, cause, duration_s, "
+                              "abs(end_state - start_state), state_known FROM attempts",
+                              path_);
+                  while (s.step())
+                  {
+                    const int64_t trial = s.int64(1);
+                    auto key = std::make_pair(s.text(2), s.text(3));
+                    Cache::addProgress(fresh.data[key].progress[trial], attemptOutcomeFromString(s.text(4)),
+                                       reattemptCauseFromString(s.text(5)), s.int64(8) != 0, s.real(6), s.real(7));
+                    attempt_keys[s.int64(0)] = { trial, key };
+                  }
+                }
+                {
+                  Statement s(db_, "SELECT attempt_id, bin, samples, max_abs_effort FROM effort_bins", path_);
+                  while (s.step())
+                  {
+                    auto it = attempt_keys.find(s.int64(0));
+                    if (it == attempt_keys.end())
+                      continue;
+                    auto& sd = fresh.data[it->second.second];
+                    sd.raw_bins[it->second.first][s.int64(1)].merge(s.doubles(3), uint64_t(s.int64(2)));
+                  }
+                }
+              });
   fresh.loaded = true;
   *cache_ = std::move(fresh);
 }
@@ -403,33 +423,39 @@ void SqliteExperienceStore::declareTask(const std::string& task, double state_bi
                                         const std::vector<std::string>& joint_names)
 {
   if (!(state_bin_width > 0.0) || !std::isfinite(state_bin_width))
-    throw ExperienceStoreError("experience store " + path_ + ": task '" + task +
-                               "': state bin width must be a positive number, got " + formatDouble(state_bin_width));
-  refreshIfChanged();
-  std::string names;
+    throw error("task '" + task + "': state bin width must be a positive number, got " + formatDouble(state_bin_width));
   for (const auto& n : joint_names)
-  {
     if (n.find(';') != std::string::npos)
-      throw ExperienceStoreError("experience store " + path_ + ": joint name '" + n + "' contains ';'");
-    names += (names.empty() ? "" : ";") + n;
-  }
+      throw error("joint name '" + n + "' contains ';'");
+  const std::string names = joinNames(joint_names);
+  auto mustMatch = [&](double held_width, const std::vector<std::string>& held_names)
+  {
+    if (held_width != state_bin_width || held_names != joint_names)
+      throw error("task '" + task + "' was recorded with state bin width " + formatDouble(held_width) +
+                  " and joints [" + joinNames(held_names) + "], now declared with " + formatDouble(state_bin_width) +
+                  " and [" + names + "]; use a new store or the same configuration");
+  };
+  refreshIfChanged();
   auto it = cache_->tasks.find(task);
   if (it != cache_->tasks.end())
   {
-    if (it->second.bin_width != state_bin_width || it->second.joint_names != joint_names)
-    {
-      std::string held;
-      for (const auto& n : it->second.joint_names)
-        held += (held.empty() ? "" : ";") + n;
-      throw ExperienceStoreError("experience store " + path_ + ": task '" + task +
-                                 "' was recorded with state bin width " + formatDouble(it->second.bin_width) +
-                                 " and joints [" + held + "], now declared with " + formatDouble(state_bin_width) +
-                                 " and [" + names + "]; use a new store or the same configuration");
-    }
+    mustMatch(it->second.bin_width, it->second.joint_names);
     return;
   }
-  Statement s(db_, "INSERT INTO tasks(task, state_bin_width, joint_names) VALUES(?, ?, ?)", path_);
-  s.bind(1, task).bind(2, state_bin_width).bind(3, names).run();
+  transaction(TransactionKind::WRITE, "declaring a task",
+              [&]
+              {
+                // Another process may have declared it since the cache was read.
+                Statement held(db_, "SELECT state_bin_width, joint_names FROM tasks WHERE task = ?", path_);
+                held.bind(1, task);
+                if (held.step())
+                {
+                  mustMatch(held.real(0), splitNames(held.text(1)));
+                  return;
+                }
+                Statement s(db_, "INSERT INTO tasks(task, state_bin_width, joint_names) VALUES(?, ?, ?)", path_);
+                s.bind(1, task).bind(2, state_bin_width).bind(3, names).run();
+              });
   cache_->tasks[task] = { state_bin_width, joint_names };
 }
 
@@ -444,152 +470,237 @@ int64_t SqliteExperienceStore::beginTrial(const TrialScope& scope)
 {
   refreshIfChanged();
   if (!cache_->tasks.count(scope.task))
-    throw ExperienceStoreError("experience store " + path_ + ": trial of task '" + scope.task +
-                               "' begun before the task was declared (declareTask)");
-  Statement s(db_,
-              "INSERT INTO trials(run, task, ablation, device_instance, seed, trial_index) VALUES(?, ?, ?, ?, ?, ?)",
-              path_);
-  s.bind(1, scope.run).bind(2, scope.task).bind(3, scope.ablation).bind(4, scope.device_instance);
-  s.bind(5, int64_t(scope.seed)).bind(6, int64_t(scope.trial_index)).run();
-  const int64_t id = sqlite3_last_insert_rowid(db_);
-  cache_->trial_task[id] = scope.task;
-  cache_->counts.trials++;
+    throw error("trial of task '" + scope.task + "' begun before the task was declared (declareTask)");
+  int64_t id = 0;
+  transaction(TransactionKind::WRITE, "beginning a trial",
+              [&]
+              {
+                Statement s(db_,
+                            "INSERT INTO trials(run, task, ablation, device_instance, seed, trial_index) "
+                            "VALUES(?, ?, ?, ?, ?, ?)",
+                            path_);
+                s.bind(1, scope.run).bind(2, scope.task).bind(3, scope.ablation).bind(4, scope.device_instance);
+                s.bind(5, int64_t(scope.seed)).bind(6, int64_t(scope.trial_index)).run();
+                id = sqlite3_last_insert_rowid(db_);
+              });
   return id;
 }
 
-int64_t SqliteExperienceStore::insertAttempt(const AttemptRecord& a)
+void SqliteExperienceStore::validate(const AttemptCommit& c) const
 {
-  refreshIfChanged();
+  const std::string commit_for = "commit for trial " + std::to_string(c.trial_id) + ": ";
+  if (c.trial_id == 0 && (c.attempt || c.state_offset || c.trial_result))
+    throw error(commit_for + "an attempt, a state offset or a trial result needs the trial it belongs to (trial_id)");
+  if (c.attempt_counted && !c.attempt)
+    throw error(commit_for + "attempt_counted without an attempt");
+  std::set<int64_t> decided;
+  for (const auto& d : c.earlier_decisions)
+    if (!decided.insert(d.attempt_id).second)
+      throw error(commit_for + "decides attempt " + std::to_string(d.attempt_id) + " twice");
+  if (c.state_offset && !std::isfinite(*c.state_offset))
+    throw error("state offset of trial " + std::to_string(c.trial_id) + " is not finite (" +
+                formatDouble(*c.state_offset) + ")");
+  if (c.trial_result)
+  {
+    if (!std::isfinite(c.trial_result->duration_s))
+      throw error("duration_s of the result of trial " + std::to_string(c.trial_id) + " is not finite (" +
+                  formatDouble(c.trial_result->duration_s) + ")");
+    if (c.trial_result->counted_attempts < 0)
+      throw error("counted_attempts of the result of trial " + std::to_string(c.trial_id) + " is negative (" +
+                  std::to_string(c.trial_result->counted_attempts) + ")");
+  }
+  if (!c.attempt)
+    return;
+
+  const AttemptRecord& a = *c.attempt;
+  const std::string of = "attempt " + std::to_string(a.attempt_index) + " of task '" + a.task + "'";
+  if (a.trial_id != c.trial_id)
+    throw error(of + " names trial " + std::to_string(a.trial_id) + ", but the commit is for trial " +
+                std::to_string(c.trial_id));
   auto task_it = cache_->tasks.find(a.task);
   if (task_it == cache_->tasks.end())
-    throw ExperienceStoreError("experience store " + path_ + ": attempt of undeclared task '" + a.task + "'");
-  const auto& info = task_it->second;
-  auto trial_it = cache_->trial_task.find(a.trial_id);
-  if (trial_it == cache_->trial_task.end() || trial_it->second != a.task)
-    throw ExperienceStoreError("experience store " + path_ + ": attempt of task '" + a.task + "' names trial " +
-                               std::to_string(a.trial_id) + ", which is not a trial of that task");
+    throw error("attempt of undeclared task '" + a.task + "'");
+  const Cache::TaskInfo& info = task_it->second;
+  auto mustBeFinite = [&](const char* name, double v)
+  {
+    if (!std::isfinite(v))
+      throw error(of + ": " + name + " is not finite (" + formatDouble(v) + ")" +
+                  (a.state_known ? "" : "; it is recorded even when the state is unknown"));
+  };
+  mustBeFinite("parameter", a.parameter);
+  mustBeFinite("started_at_s", a.started_at_s);
+  mustBeFinite("duration_s", a.duration_s);
+  const char* const unknown_hint =
+      "; with state_known every state must be finite (an estimator that threw or gave "
+      "a non-finite value leaves the attempt's state unknown: state_known = false)";
+  if (a.state_known)
+    for (auto [name, v] : { std::make_pair("start_state", a.start_state), std::make_pair("end_state", a.end_state) })
+      if (!std::isfinite(v))
+        throw error(of + ": " + name + " is not finite (" + formatDouble(v) + ")" + unknown_hint);
   const size_t joints = info.joint_names.size();
   for (size_t i = 0; i < a.samples.size(); ++i)
-    if (a.samples[i].effort_nm.size() != joints)
-      throw ExperienceStoreError("experience store " + path_ + ": attempt of task '" + a.task + "', sample " +
-                                 std::to_string(i) + " has " + std::to_string(a.samples[i].effort_nm.size()) +
-                                 " efforts; the task's joints are " + std::to_string(joints));
-
-  // Binned summary of this attempt (raw state; offsets apply at query time).
-  std::map<int64_t, BinMax> bins;
-  std::vector<double> abs_effort(joints);
-  for (const auto& sm : a.samples)
   {
-    if (!std::isfinite(sm.state))
-      continue;
-    for (size_t j = 0; j < joints; ++j)
-      abs_effort[j] = std::isfinite(sm.effort_nm[j]) ? std::fabs(sm.effort_nm[j]) : 0.0;
-    bins[binOf(sm.state, info.bin_width)].merge(abs_effort, 1);
+    const EffortSample& sm = a.samples[i];
+    const std::string sample = of + ", sample " + std::to_string(i);
+    if (sm.effort_nm.size() != joints)
+      throw error(sample + " has " + std::to_string(sm.effort_nm.size()) + " efforts; the task's joints are " +
+                  std::to_string(joints));
+    if (!std::isfinite(sm.t_s))
+      throw error(sample + " has a non-finite t_s (" + formatDouble(sm.t_s) + ")");
+    if (a.state_known && !std::isfinite(sm.state))
+      throw error(sample + " has a non-finite task state (" + formatDouble(sm.state) + ")" + unknown_hint);
   }
+}
 
-  exec("BEGIN IMMEDIATE");
-  int64_t id = 0;
-  try
+void SqliteExperienceStore::validateAgainstRows(const AttemptCommit& c) const
+{
+  // Inside the write transaction: what these read cannot change before the commit.
+  if (c.trial_id != 0)
   {
-    {
-      Statement s(db_,
-                  "INSERT INTO attempts(trial_id, attempt_index, task, strategy, parameter, params, start_state, "
-                  "end_state, outcome, ended_by, reason, cause, started_at_s, duration_s, sample_count) "
-                  "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                  path_);
-      s.bind(1, a.trial_id).bind(2, int64_t(a.attempt_index)).bind(3, a.task).bind(4, a.strategy);
-      s.bind(5, a.parameter).bind(6, a.params).bind(7, a.start_state).bind(8, a.end_state);
-      s.bind(9, std::string(toStr(a.outcome))).bind(10, a.ended_by).bind(11, a.reason);
-      s.bind(12, std::string(toStr(a.cause))).bind(13, a.started_at_s).bind(14, a.duration_s);
-      s.bind(15, int64_t(a.samples.size())).run();
-      id = sqlite3_last_insert_rowid(db_);
-    }
-    {
-      Statement s(db_, "INSERT INTO samples(attempt_id, seq, t_s, state, effort) VALUES(?, ?, ?, ?, ?)", path_);
-      for (size_t i = 0; i < a.samples.size(); ++i)
-      {
-        const auto& sm = a.samples[i];
-        s.bind(1, id).bind(2, int64_t(i)).bind(3, sm.t_s).bind(4, sm.state);
-        s.bindBlob(5, sm.effort_nm.data(), sm.effort_nm.size() * sizeof(double)).run();
-      }
-    }
-    {
-      Statement s(db_, "INSERT INTO effort_bins(attempt_id, bin, samples, max_abs_effort) VALUES(?, ?, ?, ?)", path_);
-      for (const auto& [bin, m] : bins)
-      {
-        s.bind(1, id).bind(2, bin).bind(3, int64_t(m.samples));
-        s.bindBlob(4, m.max_abs.data(), m.max_abs.size() * sizeof(double)).run();
-      }
-    }
-    exec("COMMIT");
+    Statement t(db_,
+                "SELECT task, EXISTS(SELECT 1 FROM trial_results WHERE trial_id = t.id), "
+                "EXISTS(SELECT 1 FROM state_offsets WHERE trial_id = t.id) FROM trials t WHERE id = ?",
+                path_);
+    t.bind(1, c.trial_id);
+    const std::string trial = "trial " + std::to_string(c.trial_id);
+    if (!t.step())
+      throw error(c.attempt ? "attempt of task '" + c.attempt->task + "' names " + trial +
+                                  ", which is not a trial of that task (it does not exist)"
+                            : "commit for " + trial + ", which does not exist");
+    if (c.attempt && t.text(0) != c.attempt->task)
+      throw error("attempt of task '" + c.attempt->task + "' names " + trial +
+                  ", which is not a trial of that task (it is of '" + t.text(0) + "')");
+    if (t.int64(1) && (c.attempt || c.trial_result))
+      throw error(trial + " has already ended; it takes no further attempt and no second result");
+    if (t.int64(2) && c.state_offset)
+      throw error(trial + " already has a state offset");
   }
-  catch (...)
+  Statement q(db_,
+              "SELECT trial_id, (SELECT counted FROM attempt_accounting WHERE attempt_id = a.id) FROM attempts a "
+              "WHERE id = ?",
+              path_);
+  for (const auto& d : c.earlier_decisions)
   {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
+    const std::string attempt = "attempt " + std::to_string(d.attempt_id);
+    q.bind(1, d.attempt_id);
+    if (!q.step())
+      throw error("accounting decision: " + attempt + " does not exist");
+    if (c.trial_id != 0 && q.int64(0) != c.trial_id)
+      throw error("accounting decision: " + attempt + " is of trial " + std::to_string(q.int64(0)) + ", not of trial " +
+                  std::to_string(c.trial_id));
+    if (!q.isNull(1))
+      throw error("accounting decision: " + attempt + " is already decided (counted = " + std::to_string(q.int64(1)) +
+                  ")");
+    q.reset();
   }
+}
 
-  // The cache follows only after the commit succeeded.
-  auto& sd = cache_->data[{ a.task, a.strategy }];
-  cache_->addProgress(sd.progress[a.trial_id], a.outcome, a.cause, a.duration_s,
-                      std::fabs(a.end_state - a.start_state));
-  auto& trial_bins = sd.raw_bins[a.trial_id];
-  for (const auto& [bin, m] : bins)
-    trial_bins[bin].merge(m.max_abs, m.samples);
-  if (sd.merged.valid && a.trial_id <= sd.merged.trial_limit)
-    cache_->mergeTrial(sd.merged.bins, a.trial_id, bins, info.bin_width);
-  cache_->counts.attempts++;
-  cache_->counts.samples += a.samples.size();
+int64_t SqliteExperienceStore::insertAttempt(const AttemptRecord& a, const std::map<int64_t, BinMax>& bins)
+{
+  const std::optional<double> no_state;
+  Statement s(db_,
+              "INSERT INTO attempts(trial_id, attempt_index, task, strategy, parameter, params, start_state, "
+              "end_state, state_known, outcome, ended_by, reason, cause, started_at_s, duration_s, sample_count) "
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+              path_);
+  s.bind(1, a.trial_id).bind(2, int64_t(a.attempt_index)).bind(3, a.task).bind(4, a.strategy);
+  s.bind(5, a.parameter).bind(6, a.params);
+  s.bind(7, a.state_known ? std::optional<double>(a.start_state) : no_state);
+  s.bind(8, a.state_known ? std::optional<double>(a.end_state) : no_state);
+  s.bind(9, int64_t(a.state_known ? 1 : 0)).bind(10, std::string(toStr(a.outcome))).bind(11, a.ended_by);
+  s.bind(12, a.reason).bind(13, std::string(toStr(a.cause))).bind(14, a.started_at_s).bind(15, a.duration_s);
+  s.bind(16, int64_t(a.samples.size())).run();
+  const int64_t id = sqlite3_last_insert_rowid(db_);
+
+  Statement sample(db_, "INSERT INTO samples(attempt_id, seq, t_s, state, effort) VALUES(?, ?, ?, ?, ?)", path_);
+  for (size_t i = 0; i < a.samples.size(); ++i)
+  {
+    const auto& sm = a.samples[i];
+    sample.bind(1, id).bind(2, int64_t(i)).bind(3, sm.t_s);
+    sample.bind(4, a.state_known ? std::optional<double>(sm.state) : no_state);
+    sample.bindBlob(5, sm.effort_nm.data(), sm.effort_nm.size() * sizeof(double)).run();
+  }
+  Statement bin(db_, "INSERT INTO effort_bins(attempt_id, bin, samples, max_abs_effort) VALUES(?, ?, ?, ?)", path_);
+  for (const auto& [b, m] : bins)
+  {
+    bin.bind(1, id).bind(2, b).bind(3, int64_t(m.samples));
+    bin.bindBlob(4, m.max_abs.data(), m.max_abs.size() * sizeof(double)).run();
+  }
   return id;
-}
-
-void SqliteExperienceStore::insertAccounting(int64_t attempt_id, bool counted)
-{
-  Statement s(db_, "INSERT INTO attempt_accounting(attempt_id, counted) VALUES(?, ?)", path_);
-  s.bind(1, attempt_id).bind(2, int64_t(counted ? 1 : 0)).run();
-}
-
-void SqliteExperienceStore::insertStateOffset(int64_t trial_id, double offset)
-{
-  if (!std::isfinite(offset))
-    throw ExperienceStoreError("experience store " + path_ + ": state offset of trial " + std::to_string(trial_id) +
-                               " is not a finite number");
-  refreshIfChanged();
-  Statement s(db_, "INSERT INTO state_offsets(trial_id, offset) VALUES(?, ?)", path_);
-  s.bind(1, trial_id).bind(2, offset).run();
-  cache_->offsets[trial_id] = offset;
-  for (auto& [key, sd] : cache_->data)
-    if (sd.raw_bins.count(trial_id))
-      sd.merged.valid = false;
-}
-
-void SqliteExperienceStore::insertTrialResult(int64_t trial_id, const TrialResult& result)
-{
-  const bool success = result.success;
-  const std::string& reason = result.reason;
-  const int counted_attempts = result.counted_attempts;
-  const double duration_s = result.duration_s;
-  Statement s(
-      db_, "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) VALUES(?, ?, ?, ?, ?)",
-      path_);
-  s.bind(1, trial_id).bind(2, int64_t(success ? 1 : 0)).bind(3, reason).bind(4, int64_t(counted_attempts));
-  s.bind(5, duration_s).run();
 }
 
 int64_t SqliteExperienceStore::commit(const AttemptCommit& c)
 {
-  // Today's behaviour behind the new interface: each part is its own autocommit.
+  refreshIfChanged();
+  validate(c);
+
+  // Binned summary of the attempt (raw state; offsets apply at query time). An attempt of
+  // unknown state has none: its efforts cannot be placed on the state axis.
+  std::map<int64_t, BinMax> bins;
+  const Cache::TaskInfo* info = c.attempt ? &cache_->tasks.at(c.attempt->task) : nullptr;
+  if (c.attempt && c.attempt->state_known)
+  {
+    std::vector<double> abs_effort(info->joint_names.size());
+    for (const auto& sm : c.attempt->samples)
+    {
+      for (size_t j = 0; j < abs_effort.size(); ++j)
+        abs_effort[j] = std::isfinite(sm.effort_nm[j]) ? std::fabs(sm.effort_nm[j]) : 0.0;
+      bins[binOf(sm.state, info->bin_width)].merge(abs_effort, 1);
+    }
+  }
+
   int64_t id = 0;
+  transaction(TransactionKind::WRITE, "committing an attempt",
+              [&]
+              {
+                validateAgainstRows(c);
+                if (c.attempt)
+                  id = insertAttempt(*c.attempt, bins);
+                Statement accounting(db_, "INSERT INTO attempt_accounting(attempt_id, counted) VALUES(?, ?)", path_);
+                if (c.attempt_counted)
+                  accounting.bind(1, id).bind(2, int64_t(*c.attempt_counted ? 1 : 0)).run();
+                for (const auto& d : c.earlier_decisions)
+                  accounting.bind(1, d.attempt_id).bind(2, int64_t(d.counted ? 1 : 0)).run();
+                if (c.state_offset)
+                {
+                  Statement s(db_, "INSERT INTO state_offsets(trial_id, offset) VALUES(?, ?)", path_);
+                  s.bind(1, c.trial_id).bind(2, *c.state_offset).run();
+                }
+                if (c.trial_result)
+                {
+                  const TrialResult& r = *c.trial_result;
+                  Statement s(db_,
+                              "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) "
+                              "VALUES(?, ?, ?, ?, ?)",
+                              path_);
+                  s.bind(1, c.trial_id).bind(2, int64_t(r.success ? 1 : 0)).bind(3, r.reason);
+                  s.bind(4, int64_t(r.counted_attempts)).bind(5, r.duration_s).run();
+                }
+              });
+
+  // The cache follows only after the commit succeeded.
   if (c.attempt)
-    id = insertAttempt(*c.attempt);
-  if (c.attempt_counted)
-    insertAccounting(id, *c.attempt_counted);
-  for (const auto& d : c.earlier_decisions)
-    insertAccounting(d.attempt_id, d.counted);
+  {
+    const AttemptRecord& a = *c.attempt;
+    auto& sd = cache_->data[{ a.task, a.strategy }];
+    Cache::addProgress(sd.progress[a.trial_id], a.outcome, a.cause, a.state_known, a.duration_s,
+                       a.state_known ? std::fabs(a.end_state - a.start_state) : 0.0);
+    if (!bins.empty())
+    {
+      auto& trial_bins = sd.raw_bins[a.trial_id];
+      for (const auto& [bin, m] : bins)
+        trial_bins[bin].merge(m.max_abs, m.samples);
+      if (sd.merged.valid && a.trial_id <= sd.merged.trial_limit)
+        cache_->mergeTrial(sd.merged.bins, a.trial_id, bins, info->bin_width);
+    }
+  }
   if (c.state_offset)
-    insertStateOffset(c.trial_id, *c.state_offset);
-  if (c.trial_result)
-    insertTrialResult(c.trial_id, *c.trial_result);
+  {
+    cache_->offsets[c.trial_id] = *c.state_offset;
+    for (auto& [key, sd] : cache_->data)
+      if (sd.raw_bins.count(c.trial_id))
+        sd.merged.valid = false;
+  }
   return id;
 }
 
@@ -601,7 +712,7 @@ std::vector<EffortBin> SqliteExperienceStore::effortProfile(const ExperienceView
   std::vector<EffortBin> out;
   auto task_it = cache_->tasks.find(task);
   auto data_it = cache_->data.find({ task, strategy });
-  if (task_it == cache_->tasks.end() || data_it == cache_->data.end() || state_hi < state_lo)
+  if (task_it == cache_->tasks.end() || data_it == cache_->data.end() || !(state_lo <= state_hi))
     return out;
   const double width = task_it->second.bin_width;
   auto& sd = data_it->second;
@@ -655,22 +766,39 @@ StrategyProgress SqliteExperienceStore::progress(const ExperienceView& view, con
     total.switch_attempts += p.switch_attempts;
     total.switch_duration_s += p.switch_duration_s;
     total.failed_attempts += p.failed_attempts;
+    total.unknown_state_attempts += p.unknown_state_attempts;
   }
   return total;
 }
 
 ExperienceCounts SqliteExperienceStore::counts() const
 {
-  refreshIfChanged();
-  return cache_->counts;
+  // From the rows, every time: a figure kept beside them could not show a row that is missing.
+  ExperienceCounts c;
+  transaction(TransactionKind::READ, "counting rows",
+              [&]
+              {
+                Statement s(db_,
+                            "SELECT (SELECT count(*) FROM trials), (SELECT count(*) FROM attempts), "
+                            "(SELECT count(*) FROM samples)",
+                            path_);
+                s.step();
+                c = { uint64_t(s.int64(0)), uint64_t(s.int64(1)), uint64_t(s.int64(2)) };
+              });
+  return c;
 }
 
 std::string SqliteExperienceStore::integrityCheck() const
 {
-  Statement s(db_, "PRAGMA integrity_check", path_);
   std::string result;
-  while (s.step())
-    result += (result.empty() ? "" : "; ") + s.text(0);
+  transaction(TransactionKind::READ, "checking integrity",
+              [&]
+              {
+                result.clear();
+                Statement s(db_, "PRAGMA integrity_check", path_);
+                while (s.step())
+                  result += (result.empty() ? "" : "; ") + s.text(0);
+              });
   return result;
 }
 
