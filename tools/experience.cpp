@@ -1,11 +1,13 @@
 // experience: inspect and export an adaptive_bt experience store.
 //
-//   experience check DB              integrity; prints "attempts N samples M"
+//   experience check DB              integrity; prints "attempts N samples M" (rows stored)
 //   experience stats DB              per task and strategy
 //   experience export DB --csv DIR   trials.csv, attempts.csv, samples_<task>.csv
+//   experience migrate DB            rewrites a version-1 store as version 2 (in place)
 //
-// Exit status: 0 fine, 1 the store fails its integrity check, 2 bad arguments or a file that
-// cannot be opened as an experience store.
+// A task state that was unknown (attempts.state_known = 0) is exported as an empty field, never
+// as a number. Exit status: 0 fine, 1 the store fails its integrity check, 2 bad arguments or a
+// file that cannot be opened as an experience store.
 
 #include <sqlite3.h>
 
@@ -30,7 +32,9 @@ const char* const kUsage =
     "usage: experience check DB\n"
     "       experience stats DB\n"
     "       experience export DB --csv DIR\n"
-    "Inspects an adaptive_bt experience store (SQLite) without modifying it.\n";
+    "       experience migrate DB\n"
+    "Inspects an adaptive_bt experience store (SQLite) without modifying it; migrate rewrites a\n"
+    "store of an older schema version as the current one (one transaction: all or nothing).\n";
 
 class Query
 {
@@ -44,6 +48,9 @@ public:
   bool next() { return sqlite3_step(stmt_) == SQLITE_ROW; }
   int64_t i(int c) const { return sqlite3_column_int64(stmt_, c); }
   double d(int c) const { return sqlite3_column_double(stmt_, c); }
+  bool isNull(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
+  /// The number in column `c`, or "" when it is NULL (an unknown state is not a 0).
+  std::string number(int c) const { return isNull(c) ? std::string() : formatDouble(d(c)); }
   std::string s(int c) const
   {
     const unsigned char* t = sqlite3_column_text(stmt_, c);
@@ -82,6 +89,35 @@ int check(SqliteExperienceStore& store)
     std::cerr << "experience: " << store.path() << " fails its integrity check: " << integrity << "\n";
     return 1;
   }
+  // Each attempt against the rows stored for it: a writer that lost samples shows here.
+  Query q(store.handle(),
+          "SELECT a.id, a.sample_count, (SELECT count(*) FROM samples s WHERE s.attempt_id = a.id) AS stored "
+          "FROM attempts a WHERE stored != a.sample_count ORDER BY a.id");
+  int short_attempts = 0;
+  while (q.next())
+  {
+    if (++short_attempts <= 10)
+      std::cerr << "experience: " << store.path() << ": attempt " << q.i(0) << " recorded " << q.i(1)
+                << " samples, but " << q.i(2) << " are stored\n";
+  }
+  if (short_attempts > 0)
+  {
+    std::cerr << "experience: " << store.path() << ": " << short_attempts
+              << " attempt(s) do not hold the samples they recorded\n";
+    return 1;
+  }
+  return 0;
+}
+
+int migrate(const std::string& path)
+{
+  SqliteExperienceStore store(path);  // a writable open migrates, in one transaction
+  const int from = store.schemaVersionAtOpen();
+  if (from == SqliteExperienceStore::kSchemaVersion)
+    std::cout << path << ": already schema version " << from << ", nothing to do\n";
+  else
+    std::cout << path << ": migrated from schema version " << from << " to " << SqliteExperienceStore::kSchemaVersion
+              << "\n";
   return 0;
 }
 
@@ -102,15 +138,17 @@ int stats(SqliteExperienceStore& store)
   }
   std::cout << "attempts by task and strategy:\n";
   Query q(db,
-          "SELECT a.task, a.strategy, count(*), sum(COALESCE(acc.counted, 0)), sum(a.sample_count), avg(a.duration_s), "
+          "SELECT a.task, a.strategy, count(*), sum(COALESCE(acc.counted, 0)), "
+          "sum((SELECT count(*) FROM samples s WHERE s.attempt_id = a.id)), avg(a.duration_s), "
           "sum(a.outcome = 'task_complete'), sum(a.outcome = 'condition_fired'), sum(a.outcome = 'strategy_finished'), "
-          "sum(a.outcome = 'strategy_failed'), sum(a.outcome = 'halted') "
+          "sum(a.outcome = 'strategy_failed'), sum(a.outcome = 'halted'), sum(a.state_known = 0) "
           "FROM attempts a LEFT JOIN attempt_accounting acc ON acc.attempt_id = a.id "
           "GROUP BY a.task, a.strategy ORDER BY a.task, a.strategy");
   while (q.next())
   {
     std::cout << "  " << q.s(0) << " / " << (q.s(1).empty() ? "(setup)" : q.s(1)) << ": " << q.i(2) << " attempts ("
-              << q.i(3) << " counted), " << q.i(4) << " samples, mean " << formatRounded(q.d(5)) << " s; "
+              << q.i(3) << " counted" << (q.i(11) > 0 ? ", " + std::to_string(q.i(11)) + " of unknown state" : "")
+              << "), " << q.i(4) << " samples, mean " << formatRounded(q.d(5)) << " s; "
               << "task_complete " << q.i(6) << ", condition_fired " << q.i(7) << ", strategy_finished " << q.i(8)
               << ", strategy_failed " << q.i(9) << ", halted " << q.i(10) << "\n";
   }
@@ -158,18 +196,19 @@ int exportCsv(SqliteExperienceStore& store, const std::string& dir)
   }
   {
     std::ofstream out(fs::path(dir) / "attempts.csv");
-    out << "attempt_id,trial_id,attempt_index,task,strategy,parameter,params,start_state,end_state,outcome,ended_by,"
-           "reason,cause,counted,started_at_s,duration_s,sample_count\n";
+    out << "attempt_id,trial_id,attempt_index,task,strategy,parameter,params,start_state,end_state,state_known,"
+           "outcome,ended_by,reason,cause,counted,started_at_s,duration_s,sample_count\n";
     Query q(db,
             "SELECT a.id, a.trial_id, a.attempt_index, a.task, a.strategy, a.parameter, a.params, a.start_state, "
-            "a.end_state, a.outcome, a.ended_by, a.reason, a.cause, acc.counted, a.started_at_s, a.duration_s, "
-            "a.sample_count FROM attempts a LEFT JOIN attempt_accounting acc ON acc.attempt_id = a.id ORDER BY a.id");
+            "a.end_state, a.state_known, a.outcome, a.ended_by, a.reason, a.cause, acc.counted, a.started_at_s, "
+            "a.duration_s, a.sample_count "
+            "FROM attempts a LEFT JOIN attempt_accounting acc ON acc.attempt_id = a.id ORDER BY a.id");
     while (q.next())
     {
       out << q.i(0) << "," << q.i(1) << "," << q.i(2) << "," << csv(q.s(3)) << "," << csv(q.s(4)) << ","
-          << formatDouble(q.d(5)) << "," << csv(q.s(6)) << "," << formatDouble(q.d(7)) << "," << formatDouble(q.d(8))
-          << "," << q.s(9) << "," << csv(q.s(10)) << "," << csv(q.s(11)) << "," << q.s(12) << "," << q.s(13) << ","
-          << formatDouble(q.d(14)) << "," << formatDouble(q.d(15)) << "," << q.i(16) << "\n";
+          << formatDouble(q.d(5)) << "," << csv(q.s(6)) << "," << q.number(7) << "," << q.number(8) << "," << q.i(9)
+          << "," << q.s(10) << "," << csv(q.s(11)) << "," << csv(q.s(12)) << "," << q.s(13) << "," << q.s(14) << ","
+          << formatDouble(q.d(15)) << "," << formatDouble(q.d(16)) << "," << q.i(17) << "\n";
     }
   }
   // One samples file per task: each task has its own joints.
@@ -196,8 +235,7 @@ int exportCsv(SqliteExperienceStore& store, const std::string& dir)
     q.bind(1, task);
     while (q.next())
     {
-      out << q.i(0) << "," << q.i(1) << "," << formatDouble(q.d(2)) << "," << formatDouble(q.d(3)) << ","
-          << formatDouble(q.d(4));
+      out << q.i(0) << "," << q.i(1) << "," << formatDouble(q.d(2)) << "," << q.number(3) << "," << q.number(4);
       for (double e : q.doubles(5))
         out << "," << formatDouble(e);
       out << "\n";
@@ -221,7 +259,7 @@ int main(int argc, char** argv)
     return args.empty() ? 2 : 0;
   }
   const std::string& cmd = args[0];
-  const bool known = cmd == "check" || cmd == "stats" || cmd == "export";
+  const bool known = cmd == "check" || cmd == "stats" || cmd == "export" || cmd == "migrate";
   if (!known || args.size() < 2 || (cmd == "export" && (args.size() != 4 || args[2] != "--csv")) ||
       (cmd != "export" && args.size() != 2))
   {
@@ -238,6 +276,8 @@ int main(int argc, char** argv)
   }
   try
   {
+    if (cmd == "migrate")
+      return migrate(path);
     SqliteExperienceStore::Options options;
     options.read_only = true;
     SqliteExperienceStore store(path, options);

@@ -46,6 +46,27 @@ else
   passes=$((passes+1))
 fi
 
+# A version-1 store (test/data/experience_store_v1.sql): read-only commands refuse it and say how
+# to migrate; migrate does it once; its attempt with an infinite state becomes unknown, which
+# stats and export show as such (empty fields, never a number); check compares each attempt
+# with the sample rows stored for it.
+/usr/bin/python3 -c 'import sqlite3, sys; sqlite3.connect(sys.argv[1]).executescript(open(sys.argv[2]).read())' \
+  "$TMP/v1.db" "$SRC/test/data/experience_store_v1.sql"
+expect v1_check 2 "schema version 1 .*experience migrate $TMP/v1.db" -- "$BIN/experience" check "$TMP/v1.db"
+expect v1_migrate 0 'migrated from schema version 1 to 2' -- "$BIN/experience" migrate "$TMP/v1.db"
+expect v1_migrate_again 0 'already schema version 2, nothing to do' -- "$BIN/experience" migrate "$TMP/v1.db"
+expect v1_check_migrated 0 '^attempts 3 samples 7$' -- "$BIN/experience" check "$TMP/v1.db"
+expect v1_stats 0 'tighten / low_torque: 2 attempts \(0 counted, 1 of unknown state\), 5 samples' -- \
+  "$BIN/experience" stats "$TMP/v1.db"
+expect v1_export 0 'wrote trials.csv' -- "$BIN/experience" export "$TMP/v1.db" --csv "$TMP/v1csv"
+expect v1_export_known 0 '^10,3,0,tighten,low_torque,1,speed=1,12.5,10.5,1,strategy_finished,' -- cat "$TMP/v1csv/attempts.csv"
+expect v1_export_unknown 0 '^20,8,0,tighten,low_torque,1,speed=1,,,0,condition_fired,' -- cat "$TMP/v1csv/attempts.csv"
+expect v1_export_unknown_sample 0 '^20,1,2,,,30,1$' -- cat "$TMP/v1csv/samples_tighten.csv"
+expect v1_export_known_sample 0 '^11,1,7.5,8.5,0,19,2.5$' -- cat "$TMP/v1csv/samples_tighten.csv"
+/usr/bin/python3 -c 'import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.execute("DELETE FROM samples WHERE attempt_id = 10 AND seq = 1"); db.commit()' "$TMP/v1.db"
+expect v1_check_lost_sample 1 'attempt 10 recorded 3 samples, but 2 are stored' -- "$BIN/experience" check "$TMP/v1.db"
+expect migrate_usage 2 'wrong arguments' -- "$BIN/experience" migrate "$TMP/v1.db" extra
+
 # Bad input gives a clear error, never a crash.
 expect missing 2 'does not exist' -- "$BIN/experience" check "$TMP/nothing.db"
 head -c 10000 /dev/urandom > "$TMP/garbage.db"

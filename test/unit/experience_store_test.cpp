@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <ostream>
@@ -833,47 +834,6 @@ TEST(ExperienceStore, TheSchemaRefusesUnflaggedNullStates)
 
 namespace
 {
-// The version-1 schema as adaptive_bt wrote it (before unknown task states), written here by
-// hand so the migration is tested against a real old file, not against today's code.
-const char* const kVersion1Schema = R"SQL(
-PRAGMA journal_mode=WAL;
-CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE tasks(task TEXT PRIMARY KEY, state_bin_width REAL NOT NULL, joint_names TEXT NOT NULL);
-CREATE TABLE trials(id INTEGER PRIMARY KEY, run TEXT NOT NULL, task TEXT NOT NULL, ablation TEXT NOT NULL,
-                    device_instance TEXT NOT NULL, seed INTEGER NOT NULL, trial_index INTEGER NOT NULL,
-                    started_utc TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));
-CREATE TABLE trial_results(trial_id INTEGER PRIMARY KEY REFERENCES trials(id), success INTEGER NOT NULL,
-                           reason TEXT NOT NULL, counted_attempts INTEGER NOT NULL, duration_s REAL NOT NULL);
-CREATE TABLE state_offsets(trial_id INTEGER PRIMARY KEY REFERENCES trials(id), offset REAL NOT NULL);
-CREATE TABLE attempts(id INTEGER PRIMARY KEY, trial_id INTEGER NOT NULL REFERENCES trials(id),
-                      attempt_index INTEGER NOT NULL, task TEXT NOT NULL, strategy TEXT NOT NULL,
-                      parameter REAL NOT NULL, params TEXT NOT NULL, start_state REAL NOT NULL,
-                      end_state REAL NOT NULL, outcome TEXT NOT NULL, ended_by TEXT NOT NULL,
-                      reason TEXT NOT NULL, cause TEXT NOT NULL, started_at_s REAL NOT NULL,
-                      duration_s REAL NOT NULL, sample_count INTEGER NOT NULL);
-CREATE INDEX attempts_by_task_strategy ON attempts(task, strategy, trial_id);
-CREATE INDEX attempts_by_trial ON attempts(trial_id, attempt_index);
-CREATE TABLE attempt_accounting(attempt_id INTEGER PRIMARY KEY REFERENCES attempts(id), counted INTEGER NOT NULL);
-CREATE TABLE samples(attempt_id INTEGER NOT NULL, seq INTEGER NOT NULL, t_s REAL NOT NULL, state REAL NOT NULL,
-                     effort BLOB NOT NULL, PRIMARY KEY(attempt_id, seq)) WITHOUT ROWID;
-CREATE TABLE effort_bins(attempt_id INTEGER NOT NULL, bin INTEGER NOT NULL, samples INTEGER NOT NULL,
-                         max_abs_effort BLOB NOT NULL, PRIMARY KEY(attempt_id, bin)) WITHOUT ROWID;
-INSERT INTO meta VALUES('created_by', 'adaptive_bt'), ('schema_version', '1');
-INSERT INTO tasks VALUES('tighten', 0.05, 'wrist;elbow'), ('press', 0.5, 'wrist');
-INSERT INTO trials VALUES(3, 'run', 'tighten', 'C', 'needle_1', 7, 0, '2024-05-01T10:00:00.000Z'),
-                         (8, 'run', 'tighten', 'C', 'needle_1', 8, 1, '2024-05-01T10:05:00.000Z');
-INSERT INTO trial_results VALUES(3, 1, '', 1, 12.5);
-INSERT INTO state_offsets VALUES(3, 8.5);
-INSERT INTO attempts VALUES
-  (10, 3, 0, 'tighten', 'low_torque', 1.0, 'speed=1', 12.5, 10.5, 'strategy_finished', '', 'finished', 'not_counted',
-   0.0, 5.0, 3),
-  (11, 3, 1, 'tighten', 'high_torque', 0.5, '', 10.5, 8.5, 'task_complete', '', 'task complete', 'counted',
-   5.0, 7.5, 2),
-  (20, 8, 0, 'tighten', 'low_torque', 1.0, 'speed=1', 12.5, 9e999, 'condition_fired', 'effort', 'wrist over limit',
-   'strategy_switch', 0.0, 2.0, 2);
-INSERT INTO attempt_accounting VALUES(10, 0), (11, 1);
-)SQL";
-
 /// Every row of `sql`'s result, one line each, every value exactly (reals to 17 digits, blobs
 /// in hex), so two dumps are equal only when the rows are.
 std::string dumpRows(sqlite3* db, const std::string& sql)
@@ -920,47 +880,18 @@ std::string dumpRows(sqlite3* db, const std::string& sql)
   return out;
 }
 
-/// Inserts (attempt_id, key, `numbers`..., `blob` as the bytes of its doubles) into `table`;
-/// a whole number bound to an INTEGER column is stored as an integer (column affinity).
-void insertV1Row(sqlite3* db, const std::string& table, int64_t attempt_id, int64_t key,
-                 const std::vector<double>& numbers, const std::vector<double>& blob)
-{
-  std::string sql = "INSERT INTO " + table + " VALUES(?, ?";
-  for (size_t i = 0; i < numbers.size() + 1; ++i)
-    sql += ", ?";
-  sqlite3_stmt* st = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, (sql + ")").c_str(), -1, &st, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
-  sqlite3_bind_int64(st, 1, attempt_id);
-  sqlite3_bind_int64(st, 2, key);
-  for (size_t i = 0; i < numbers.size(); ++i)
-    sqlite3_bind_double(st, int(i) + 3, numbers[i]);
-  sqlite3_bind_blob(st, int(numbers.size()) + 3, blob.data(), int(blob.size() * sizeof(double)), SQLITE_TRANSIENT);
-  EXPECT_EQ(sqlite3_step(st), SQLITE_DONE) << sqlite3_errmsg(db);
-  sqlite3_finalize(st);
-}
-
-/// A version-1 store as an older adaptive_bt left it: two trials, three attempts (one whose
-/// estimator gave an infinite end state and one infinite sample state), samples and bins.
+/// A version-1 store as an older adaptive_bt left it (test/data/experience_store_v1.sql: two
+/// trials, three attempts, one of them with an infinite end state and sample state).
 void writeVersion1Store(const std::string& path)
 {
+  std::ifstream in(std::string(ABT_TEST_DATA_DIR) + "/experience_store_v1.sql");
+  ASSERT_TRUE(in) << "cannot read " << ABT_TEST_DATA_DIR << "/experience_store_v1.sql";
+  const std::string sql((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   char* err = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, kVersion1Schema, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
-  insertV1Row(db, "samples", 10, 0, { 0.0, 12.5 }, { 1.0, -3.0 });
-  insertV1Row(db, "samples", 10, 1, { 2.5, 11.5 }, { 2.0, -3.5 });
-  insertV1Row(db, "samples", 10, 2, { 5.0, 10.5 }, { 6.0, -4.0 });
-  insertV1Row(db, "samples", 11, 0, { 0.0, 10.5 }, { 7.0, 2.0 });
-  insertV1Row(db, "samples", 11, 1, { 7.5, 8.5 }, { 19.0, 2.5 });
-  insertV1Row(db, "samples", 20, 0, { 0.0, 12.5 }, { 1.5, 1.0 });
-  insertV1Row(db, "samples", 20, 1, { 2.0, INFINITY }, { 30.0, 1.0 });
-  insertV1Row(db, "effort_bins", 10, 250, { 1 }, { 1.0, 3.0 });
-  insertV1Row(db, "effort_bins", 10, 230, { 1 }, { 2.0, 3.5 });
-  insertV1Row(db, "effort_bins", 10, 210, { 1 }, { 6.0, 4.0 });
-  insertV1Row(db, "effort_bins", 11, 210, { 1 }, { 7.0, 2.0 });
-  insertV1Row(db, "effort_bins", 11, 170, { 1 }, { 19.0, 2.5 });
-  insertV1Row(db, "effort_bins", 20, 250, { 1 }, { 1.5, 1.0 });
-  ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version=1", nullptr, nullptr, nullptr), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
   sqlite3_close(db);
 }
 
