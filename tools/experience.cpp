@@ -101,12 +101,26 @@ int check(SqliteExperienceStore& store)
                 << " samples, but " << q.i(2) << " are stored\n";
   }
   if (short_attempts > 0)
-  {
     std::cerr << "experience: " << store.path() << ": " << short_attempts
               << " attempt(s) do not hold the samples they recorded\n";
-    return 1;
+  // Each sample row carries its attempt's state_known (the schema checks the row against its
+  // own flag); that the two agree is checked here.
+  Query flags(store.handle(),
+              "SELECT s.attempt_id, s.seq, s.state_known, a.state_known FROM samples s "
+              "LEFT JOIN attempts a ON a.id = s.attempt_id WHERE a.state_known IS NOT s.state_known "
+              "ORDER BY s.attempt_id, s.seq");
+  int mismatched = 0;
+  while (flags.next())
+  {
+    if (++mismatched <= 10)
+      std::cerr << "experience: " << store.path() << ": sample " << flags.i(1) << " of attempt " << flags.i(0)
+                << " has state_known " << flags.i(2) << ", its attempt "
+                << (flags.s(3).empty() ? std::string("does not exist") : "has " + flags.s(3)) << "\n";
   }
-  return 0;
+  if (mismatched > 0)
+    std::cerr << "experience: " << store.path() << ": " << mismatched
+              << " sample(s) disagree with their attempt about whether the state was known\n";
+  return short_attempts > 0 || mismatched > 0 ? 1 : 0;
 }
 
 int migrate(const std::string& path)

@@ -65,6 +65,8 @@ expect v1_export_unknown_sample 0 '^20,1,2,,,30,1$' -- cat "$TMP/v1csv/samples_t
 expect v1_export_known_sample 0 '^11,1,7.5,8.5,0,19,2.5$' -- cat "$TMP/v1csv/samples_tighten.csv"
 /usr/bin/python3 -c 'import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.execute("DELETE FROM samples WHERE attempt_id = 10 AND seq = 1"); db.commit()' "$TMP/v1.db"
 expect v1_check_lost_sample 1 'attempt 10 recorded 3 samples, but 2 are stored' -- "$BIN/experience" check "$TMP/v1.db"
+/usr/bin/python3 -c 'import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.execute("INSERT INTO samples VALUES(10, 1, 2.5, 11.5, 1, x\x27\x27)"); db.execute("INSERT INTO samples VALUES(20, 5, 9.0, 1.0, 1, x\x27\x27)"); db.commit()' "$TMP/v1.db"
+expect v1_check_flag_mismatch 1 'sample 5 of attempt 20 has state_known 1, its attempt has 0' -- "$BIN/experience" check "$TMP/v1.db"
 expect migrate_usage 2 'wrong arguments' -- "$BIN/experience" migrate "$TMP/v1.db" extra
 
 # Bad input gives a clear error, never a crash.

@@ -779,6 +779,7 @@ TEST(ExperienceStore, AnAttemptOfUnknownStateIsRecordedAsUnknown)
   const std::string samples = "FROM samples WHERE attempt_id = " + std::to_string(unknown_id);
   EXPECT_EQ(queryInt(db, "SELECT count(*) " + samples), 30);
   EXPECT_EQ(queryInt(db, "SELECT count(*) " + samples + " AND state IS NOT NULL"), 0);
+  EXPECT_EQ(queryInt(db, "SELECT count(*) " + samples + " AND state_known = 0"), 30);
   EXPECT_EQ(queryInt(db, "SELECT count(*) " + samples + " AND length(effort) = 16"), 30);  // efforts kept
   EXPECT_EQ(queryInt(db, "SELECT count(*) FROM effort_bins WHERE attempt_id = " + std::to_string(unknown_id)), 0);
   // A new connection reads the same meaning from the rows.
@@ -816,17 +817,23 @@ TEST(ExperienceStore, TheSchemaRefusesUnflaggedNullStates)
   EXPECT_TRUE(refused(columns + "9e999, 1.0, 1" + rest)) << "an infinite state";
   EXPECT_TRUE(refused(columns + "NULL, NULL, 2" + rest)) << "a flag that is neither 0 nor 1";
   EXPECT_FALSE(refused(columns + "NULL, NULL, 0" + rest)) << "a properly flagged unknown attempt";
-  auto sample = [&](int64_t id, const char* state)
+  // Each sample row carries its attempt's flag: the row's own CHECK holds the rule.
+  auto sample = [&](int64_t id, int seq, const char* state, int state_known)
   {
-    return "INSERT INTO samples(attempt_id, seq, t_s, state, effort) VALUES(" + std::to_string(id) + ", 100, 0, " +
-           state + ", x'00')";
+    return "INSERT INTO samples(attempt_id, seq, t_s, state, state_known, effort) VALUES(" + std::to_string(id) + ", " +
+           std::to_string(seq) + ", 0, " + state + ", " + std::to_string(state_known) + ", x'00')";
   };
-  EXPECT_TRUE(refused(sample(known, "NULL"))) << "a NULL sample state in a known attempt";
-  EXPECT_TRUE(refused(sample(unknown, "1.0"))) << "a sample state in an unknown attempt";
-  EXPECT_TRUE(refused(sample(known, "9e999"))) << "an infinite sample state";
-  EXPECT_TRUE(refused(sample(12345, "1.0"))) << "a sample of no attempt";
-  EXPECT_FALSE(refused(sample(known, "1.0")));
-  EXPECT_FALSE(refused(sample(unknown, "NULL")));
+  EXPECT_TRUE(refused(sample(known, 100, "NULL", 1))) << "a NULL sample state flagged known (a NaN bound)";
+  EXPECT_TRUE(refused(sample(unknown, 100, "1.0", 0))) << "a sample state flagged unknown";
+  EXPECT_TRUE(refused(sample(known, 100, "9e999", 1))) << "an infinite sample state";
+  EXPECT_TRUE(refused(sample(known, 100, "1.0", 2))) << "a flag that is neither 0 nor 1";
+  EXPECT_FALSE(refused(sample(known, 100, "1.0", 1)));
+  EXPECT_FALSE(refused(sample(unknown, 100, "NULL", 0)));
+  EXPECT_TRUE(refused("UPDATE samples SET state = NULL, state_known = 0 WHERE attempt_id = " + std::to_string(known)))
+      << "a recorded sample's flag changed";
+  EXPECT_TRUE(refused("UPDATE attempts SET state_known = 0, start_state = NULL, end_state = NULL WHERE id = " +
+                      std::to_string(known)))
+      << "a recorded attempt's flag changed";
   EXPECT_TRUE(refused("INSERT INTO effort_bins(attempt_id, bin, samples, max_abs_effort) VALUES(" +
                       std::to_string(unknown) + ", 7, 1, x'00')"))
       << "an effort bin of an unknown attempt";
@@ -938,7 +945,9 @@ TEST(ExperienceStore, MigratesAVersion1StoreKeepingEveryRow)
       before[table] = dumpRows(db, "SELECT * FROM " + table + " WHERE " + where);
     known_attempts_before = dumpRows(db, "SELECT " + v1_attempt_columns + " FROM attempts WHERE id != 20 ORDER BY id");
     attempt20_before = dumpRows(db, "SELECT " + v1_other_attempt_columns + " FROM attempts WHERE id = 20");
-    known_samples_before = dumpRows(db, "SELECT * FROM samples WHERE attempt_id != 20 ORDER BY attempt_id, seq");
+    known_samples_before = dumpRows(db,
+                                    "SELECT attempt_id, seq, t_s, state, effort FROM samples WHERE attempt_id != 20 "
+                                    "ORDER BY attempt_id, seq");
     samples20_before =
         dumpRows(db, "SELECT attempt_id, seq, t_s, effort FROM samples WHERE attempt_id = 20 ORDER BY seq");
     known_bins_before = dumpRows(db, "SELECT * FROM effort_bins WHERE attempt_id != 20 ORDER BY attempt_id, bin");
@@ -960,11 +969,15 @@ TEST(ExperienceStore, MigratesAVersion1StoreKeepingEveryRow)
     // Attempt 20's end state was infinite: its state was unknown, so none of its states stay.
     EXPECT_EQ(dumpRows(db, "SELECT " + v1_other_attempt_columns + " FROM attempts WHERE id = 20"), attempt20_before);
     EXPECT_EQ(dumpRows(db, "SELECT start_state, end_state FROM attempts WHERE id = 20"), "NULL|NULL\n");
-    EXPECT_EQ(dumpRows(db, "SELECT * FROM samples WHERE attempt_id != 20 ORDER BY attempt_id, seq"),
+    EXPECT_EQ(dumpRows(db,
+                       "SELECT attempt_id, seq, t_s, state, effort FROM samples WHERE attempt_id != 20 "
+                       "ORDER BY attempt_id, seq"),
               known_samples_before);
     EXPECT_EQ(dumpRows(db, "SELECT attempt_id, seq, t_s, effort FROM samples WHERE attempt_id = 20 ORDER BY seq"),
               samples20_before);
     EXPECT_EQ(queryInt(db, "SELECT count(*) FROM samples WHERE attempt_id = 20 AND state IS NOT NULL"), 0);
+    EXPECT_EQ(dumpRows(db, "SELECT attempt_id, state_known, count(*) FROM samples GROUP BY 1, 2 ORDER BY 1"),
+              "10|1|3\n11|1|2\n20|0|2\n");
     EXPECT_EQ(dumpRows(db, "SELECT * FROM effort_bins WHERE attempt_id != 20 ORDER BY attempt_id, bin"),
               known_bins_before);
     EXPECT_EQ(queryInt(db, "SELECT count(*) FROM effort_bins WHERE attempt_id = 20"), 0);

@@ -14,6 +14,7 @@
 #include "adaptive_bt/core/basic_types.h"
 #include "sqlite_schema.h"
 #include "sqlite_statement.h"
+#include "sqlite_statement_cache.h"
 
 namespace adaptive_bt
 {
@@ -37,6 +38,18 @@ std::chrono::microseconds busyPause(int n)
   const double base_us = 2000.0 * double(1 << std::min(n - 1, 7));
   std::uniform_real_distribution<double> jitter(0.5, 1.5);
   return std::chrono::microseconds(int64_t(base_us * jitter(rng)));
+}
+
+/// Rows of samples per INSERT statement (6 parameters each; SQLite allows 32766). Fewer
+/// statements cost less per row (each runs in a statement journal); 1000 was slower than 200.
+constexpr size_t kSamplesPerStatement = 200;
+
+std::string samplesInsertSql(size_t rows)
+{
+  std::string sql = "INSERT INTO samples(attempt_id, seq, t_s, state, state_known, effort) VALUES(?, ?, ?, ?, ?, ?)";
+  for (size_t r = 1; r < rows; ++r)
+    sql += ", (?, ?, ?, ?, ?, ?)";
+  return sql;
 }
 
 std::string joinNames(const std::vector<std::string>& names)
@@ -159,12 +172,14 @@ SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Opti
   }
   sqlite3_busy_timeout(db_, options.busy_timeout_ms);
   sqlite3_extended_result_codes(db_, 1);
+  statements_ = std::make_unique<sqlite_store::StatementCache>(db_, path_);
   try
   {
     openSchema();
   }
   catch (...)
   {
+    statements_.reset();
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
@@ -174,6 +189,7 @@ SqliteExperienceStore::SqliteExperienceStore(const std::string& path, const Opti
 SqliteExperienceStore::~SqliteExperienceStore()
 {
   sqlite3_finalize(data_version_stmt_);
+  statements_.reset();  // every statement is finalized before the connection closes
   if (db_)
     sqlite3_close(db_);
 }
@@ -557,10 +573,9 @@ void SqliteExperienceStore::validateAgainstRows(const AttemptCommit& c) const
   // Inside the write transaction: what these read cannot change before the commit.
   if (c.trial_id != 0)
   {
-    Statement t(db_,
+    Statement t(*statements_,
                 "SELECT task, EXISTS(SELECT 1 FROM trial_results WHERE trial_id = t.id), "
-                "EXISTS(SELECT 1 FROM state_offsets WHERE trial_id = t.id) FROM trials t WHERE id = ?",
-                path_);
+                "EXISTS(SELECT 1 FROM state_offsets WHERE trial_id = t.id) FROM trials t WHERE id = ?");
     t.bind(1, c.trial_id);
     const std::string trial = "trial " + std::to_string(c.trial_id);
     if (!t.step())
@@ -575,10 +590,9 @@ void SqliteExperienceStore::validateAgainstRows(const AttemptCommit& c) const
     if (t.int64(2) && c.state_offset)
       throw error(trial + " already has a state offset");
   }
-  Statement q(db_,
+  Statement q(*statements_,
               "SELECT trial_id, (SELECT counted FROM attempt_accounting WHERE attempt_id = a.id) FROM attempts a "
-              "WHERE id = ?",
-              path_);
+              "WHERE id = ?");
   for (const auto& d : c.earlier_decisions)
   {
     const std::string attempt = "attempt " + std::to_string(d.attempt_id);
@@ -598,11 +612,10 @@ void SqliteExperienceStore::validateAgainstRows(const AttemptCommit& c) const
 int64_t SqliteExperienceStore::insertAttempt(const AttemptRecord& a, const std::map<int64_t, BinMax>& bins)
 {
   const std::optional<double> no_state;
-  Statement s(db_,
+  Statement s(*statements_,
               "INSERT INTO attempts(trial_id, attempt_index, task, strategy, parameter, params, start_state, "
               "end_state, state_known, outcome, ended_by, reason, cause, started_at_s, duration_s, sample_count) "
-              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-              path_);
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, a.trial_id).bind(2, int64_t(a.attempt_index)).bind(3, a.task).bind(4, a.strategy);
   s.bind(5, a.parameter).bind(6, a.params);
   s.bind(7, a.state_known ? std::optional<double>(a.start_state) : no_state);
@@ -612,15 +625,32 @@ int64_t SqliteExperienceStore::insertAttempt(const AttemptRecord& a, const std::
   s.bind(16, int64_t(a.samples.size())).run();
   const int64_t id = sqlite3_last_insert_rowid(db_);
 
-  Statement sample(db_, "INSERT INTO samples(attempt_id, seq, t_s, state, effort) VALUES(?, ?, ?, ?, ?)", path_);
-  for (size_t i = 0; i < a.samples.size(); ++i)
+  // Samples go in many rows per statement, the last few one row per statement (so only two
+  // sample statements are ever prepared).
+  auto insertSamples = [&](size_t first, size_t rows, Statement& st)
   {
-    const auto& sm = a.samples[i];
-    sample.bind(1, id).bind(2, int64_t(i)).bind(3, sm.t_s);
-    sample.bind(4, a.state_known ? std::optional<double>(sm.state) : no_state);
-    sample.bindBlob(5, sm.effort_nm.data(), sm.effort_nm.size() * sizeof(double)).run();
+    for (size_t r = 0; r < rows; ++r)
+    {
+      const auto& sm = a.samples[first + r];
+      const int p = int(r) * 6;
+      st.bind(p + 1, id).bind(p + 2, int64_t(first + r)).bind(p + 3, sm.t_s);
+      st.bind(p + 4, a.state_known ? std::optional<double>(sm.state) : no_state);
+      st.bind(p + 5, int64_t(a.state_known ? 1 : 0));
+      st.bindBlob(p + 6, sm.effort_nm.data(), sm.effort_nm.size() * sizeof(double));
+    }
+    st.run();
+  };
+  const size_t full_chunks = a.samples.size() / kSamplesPerStatement;
+  if (full_chunks > 0)
+  {
+    Statement chunk(*statements_, samplesInsertSql(kSamplesPerStatement));
+    for (size_t c = 0; c < full_chunks; ++c)
+      insertSamples(c * kSamplesPerStatement, kSamplesPerStatement, chunk);
   }
-  Statement bin(db_, "INSERT INTO effort_bins(attempt_id, bin, samples, max_abs_effort) VALUES(?, ?, ?, ?)", path_);
+  Statement one(*statements_, samplesInsertSql(1));
+  for (size_t i = full_chunks * kSamplesPerStatement; i < a.samples.size(); ++i)
+    insertSamples(i, 1, one);
+  Statement bin(*statements_, "INSERT INTO effort_bins(attempt_id, bin, samples, max_abs_effort) VALUES(?, ?, ?, ?)");
   for (const auto& [b, m] : bins)
   {
     bin.bind(1, id).bind(2, b).bind(3, int64_t(m.samples));
@@ -656,23 +686,22 @@ int64_t SqliteExperienceStore::commit(const AttemptCommit& c)
                 validateAgainstRows(c);
                 if (c.attempt)
                   id = insertAttempt(*c.attempt, bins);
-                Statement accounting(db_, "INSERT INTO attempt_accounting(attempt_id, counted) VALUES(?, ?)", path_);
+                Statement accounting(*statements_, "INSERT INTO attempt_accounting(attempt_id, counted) VALUES(?, ?)");
                 if (c.attempt_counted)
                   accounting.bind(1, id).bind(2, int64_t(*c.attempt_counted ? 1 : 0)).run();
                 for (const auto& d : c.earlier_decisions)
                   accounting.bind(1, d.attempt_id).bind(2, int64_t(d.counted ? 1 : 0)).run();
                 if (c.state_offset)
                 {
-                  Statement s(db_, "INSERT INTO state_offsets(trial_id, offset) VALUES(?, ?)", path_);
+                  Statement s(*statements_, "INSERT INTO state_offsets(trial_id, offset) VALUES(?, ?)");
                   s.bind(1, c.trial_id).bind(2, *c.state_offset).run();
                 }
                 if (c.trial_result)
                 {
                   const TrialResult& r = *c.trial_result;
-                  Statement s(db_,
+                  Statement s(*statements_,
                               "INSERT INTO trial_results(trial_id, success, reason, counted_attempts, duration_s) "
-                              "VALUES(?, ?, ?, ?, ?)",
-                              path_);
+                              "VALUES(?, ?, ?, ?, ?)");
                   s.bind(1, c.trial_id).bind(2, int64_t(r.success ? 1 : 0)).bind(3, r.reason);
                   s.bind(4, int64_t(r.counted_attempts)).bind(5, r.duration_s).run();
                 }

@@ -39,30 +39,29 @@ const char* const kAttemptsColumns = R"SQL((
          abs(end_state) < 9e999) OR
         (state_known = 0 AND start_state IS NULL AND end_state IS NULL))))SQL";
 
-// The columns of version 2's samples; that a NULL state goes with an unknown attempt is a
-// trigger (a CHECK cannot look at another table).
+// The columns of version 2's samples. Each row carries its attempt's state_known, so that the
+// rule "NULL exactly when unknown" is a CHECK of the row itself: a trigger that looked the
+// attempt up would run a sub-program for every sample (it doubled the cost of recording).
+// The flag costs no payload byte (SQLite stores the integers 0 and 1 in the row header);
+// that it equals the attempt's is what the store writes and `experience check` verifies.
 const char* const kSamplesColumns = R"SQL((
   attempt_id INTEGER NOT NULL, seq INTEGER NOT NULL, t_s REAL NOT NULL,
-  state REAL CHECK(state IS NULL OR abs(state) < 9e999), effort BLOB NOT NULL,
+  state REAL, state_known INTEGER NOT NULL, effort BLOB NOT NULL,
+  CHECK((state_known = 1 AND state IS NOT NULL AND abs(state) < 9e999) OR (state_known = 0 AND state IS NULL)),
   PRIMARY KEY(attempt_id, seq)) WITHOUT ROWID)SQL";
 
 const char* const kIndexesAndTriggers = R"SQL(
 CREATE INDEX attempts_by_task_strategy ON attempts(task, strategy, trial_id);
 CREATE INDEX attempts_by_trial ON attempts(trial_id, attempt_index);
-CREATE TRIGGER samples_state_matches_attempt BEFORE INSERT ON samples
-WHEN NOT EXISTS(SELECT 1 FROM attempts a WHERE a.id = NEW.attempt_id AND a.state_known = (NEW.state IS NOT NULL))
-BEGIN
-  SELECT RAISE(ABORT, 'samples: the state must be NULL exactly when the attempt''s state is unknown (state_known = 0), and the attempt must exist');
-END;
-CREATE TRIGGER samples_state_matches_attempt_on_update BEFORE UPDATE OF attempt_id, state ON samples
-WHEN NOT EXISTS(SELECT 1 FROM attempts a WHERE a.id = NEW.attempt_id AND a.state_known = (NEW.state IS NOT NULL))
-BEGIN
-  SELECT RAISE(ABORT, 'samples: the state must be NULL exactly when the attempt''s state is unknown (state_known = 0), and the attempt must exist');
-END;
 CREATE TRIGGER attempts_state_known_is_fixed BEFORE UPDATE OF state_known ON attempts
 WHEN NEW.state_known IS NOT OLD.state_known
 BEGIN
   SELECT RAISE(ABORT, 'attempts: state_known of a recorded attempt never changes (its samples and bins depend on it)');
+END;
+CREATE TRIGGER samples_state_known_is_fixed BEFORE UPDATE OF attempt_id, state_known ON samples
+WHEN NEW.attempt_id IS NOT OLD.attempt_id OR NEW.state_known IS NOT OLD.state_known
+BEGIN
+  SELECT RAISE(ABORT, 'samples: a sample''s attempt and state_known never change');
 END;
 CREATE TRIGGER effort_bins_of_known_states BEFORE INSERT ON effort_bins
 WHEN NOT EXISTS(SELECT 1 FROM attempts a WHERE a.id = NEW.attempt_id AND a.state_known = 1)
@@ -85,8 +84,9 @@ FROM (SELECT a.*,
                       NOT EXISTS(SELECT 1 FROM samples s WHERE s.attempt_id = a.id AND NOT abs(s.state) < 9e999),
                       0) AS known
       FROM attempts a);
-INSERT INTO samples_v2(attempt_id, seq, t_s, state, effort)
-SELECT s.attempt_id, s.seq, s.t_s, CASE WHEN a.state_known = 0 THEN NULL ELSE s.state END, s.effort
+INSERT INTO samples_v2(attempt_id, seq, t_s, state, state_known, effort)
+SELECT s.attempt_id, s.seq, s.t_s, CASE WHEN a.state_known = 0 THEN NULL ELSE s.state END,
+       CASE WHEN a.state_known = 0 THEN 0 ELSE 1 END, s.effort
 FROM samples s LEFT JOIN attempts_v2 a ON a.id = s.attempt_id;
 DELETE FROM effort_bins WHERE attempt_id IN (SELECT id FROM attempts_v2 WHERE state_known = 0);
 DROP TABLE samples;

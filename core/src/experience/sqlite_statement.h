@@ -1,7 +1,7 @@
 #pragma once
 
 // Internal to the SQLite experience store: a prepared statement that refuses to bind a
-// non-finite number, and the error that marks "another connection holds the lock".
+// non-finite number.
 
 #include <sqlite3.h>
 
@@ -12,58 +12,35 @@
 #include <string>
 #include <vector>
 
-#include "adaptive_bt/experience/experience_store.h"
+#include "sqlite_errors.h"
+#include "sqlite_statement_cache.h"
 
 namespace adaptive_bt
 {
 namespace sqlite_store
 {
-/// SQLite reported SQLITE_BUSY or SQLITE_LOCKED: another connection holds a lock this one
-/// needs. The store retries the whole transaction; callers outside never see this type.
-class StoreBusy : public ExperienceStoreError
-{
-public:
-  using ExperienceStoreError::ExperienceStoreError;
-};
-
-inline bool isBusy(int rc)
-{
-  const int primary = rc & 0xff;  // extended result codes are on
-  return primary == SQLITE_BUSY || primary == SQLITE_LOCKED;
-}
-
-/// Throws StoreBusy for a busy result code, ExperienceStoreError for any other.
-[[noreturn]] inline void throwSqlite(int rc, const std::string& message)
-{
-  if (isBusy(rc))
-    throw StoreBusy(message);
-  throw ExperienceStoreError(message);
-}
-
-/// Runs `sql` (one or more statements, no results) on `db`.
-inline void execSql(sqlite3* db, const std::string& path, const char* sql)
-{
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &err);
-  if (rc != SQLITE_OK)
-  {
-    const std::string msg = err ? err : sqlite3_errmsg(db);
-    sqlite3_free(err);
-    throwSqlite(rc, "experience store " + path + ": " + msg);
-  }
-}
-
-/// One prepared statement, finalized on scope exit.
+/// One prepared statement: prepared here and finalized on scope exit, or taken from a
+/// StatementCache and reset on scope exit (so it never holds a transaction open).
 class Statement
 {
 public:
-  Statement(sqlite3* db, const char* sql, const std::string& path) : db_(db), path_(path)
+  Statement(sqlite3* db, const char* sql, const std::string& path) : db_(db), path_(path), owned_(true)
   {
     const int rc = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr);
     if (rc != SQLITE_OK)
       throwSqlite(rc, "experience store " + path + ": cannot prepare '" + sql + "': " + sqlite3_errmsg(db));
   }
-  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(StatementCache& cache, const std::string& sql)
+      : db_(cache.db()), stmt_(cache.get(sql)), path_(cache.path()), owned_(false)
+  {
+  }
+  ~Statement()
+  {
+    if (owned_)
+      sqlite3_finalize(stmt_);
+    else
+      reset();
+  }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
 
@@ -153,6 +130,7 @@ private:
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
   const std::string& path_;
+  bool owned_;
 };
 
 }  // namespace sqlite_store

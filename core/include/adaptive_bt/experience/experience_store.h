@@ -97,7 +97,8 @@ struct AttemptCommit
 /// Persistent record of every attempt, and the queries a selector needs.
 ///
 /// Threading: one instance belongs to one thread at a time (the thread that ticks the tree).
-/// Several processes may open the same store: one writes while others read.
+/// Several processes may open the same store, read it while others write, and write it at the
+/// same time (the writes are serialised; none is lost).
 class ExperienceStore
 {
 public:
@@ -122,7 +123,9 @@ public:
   /// - An attempt is decided once, a trial has one offset and one result, and a trial that
   ///   has a result takes no further attempts.
   /// - Several processes may commit to one store at a time: the writes are serialised (a
-  ///   busy writer waits, then retries, a bounded number of times).
+  ///   busy writer waits, then retries, a bounded number of times). Blocking: it writes to
+  ///   disk, and waits while another process writes (milliseconds, unless that process holds
+  ///   the store; SqliteExperienceStore::Options bounds the wait).
   virtual int64_t commit(const AttemptCommit& commit) = 0;
 
   // Conveniences, each one commit(), for tests and tools.

@@ -12,6 +12,11 @@ struct sqlite3_stmt;
 
 namespace adaptive_bt
 {
+namespace sqlite_store
+{
+class StatementCache;
+}
+
 /// ExperienceStore in an embedded SQLite database.
 ///
 /// - Schema version in `PRAGMA user_version` (kSchemaVersion); a newer or foreign file is
@@ -101,6 +106,7 @@ private:
   sqlite3* db_ = nullptr;
   int version_at_open_ = 0;
   mutable sqlite3_stmt* data_version_stmt_ = nullptr;
+  std::unique_ptr<sqlite_store::StatementCache> statements_;  ///< the commit path's, prepared once
   std::unique_ptr<Cache> cache_;
 };
 
