@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <string>
@@ -79,6 +80,21 @@ std::string csv(const std::string& field)
   return out + "\"";
 }
 
+/// Runs `sql` (rows that are problems), prints the first ten as `describe` words them and a
+/// summary line; returns how many rows there were.
+int reportProblems(SqliteExperienceStore& store, const char* sql,
+                   const std::function<std::string(const Query&)>& describe, const std::string& summary)
+{
+  Query q(store.handle(), sql);
+  int problems = 0;
+  while (q.next())
+    if (++problems <= 10)
+      std::cerr << "experience: " << store.path() << ": " << describe(q) << "\n";
+  if (problems > 0)
+    std::cerr << "experience: " << store.path() << ": " << problems << " " << summary << "\n";
+  return problems;
+}
+
 int check(SqliteExperienceStore& store)
 {
   const std::string integrity = store.integrityCheck();
@@ -90,36 +106,29 @@ int check(SqliteExperienceStore& store)
     return 1;
   }
   // Each attempt against the rows stored for it: a writer that lost samples shows here.
-  Query q(store.handle(),
-          "SELECT a.id, a.sample_count, (SELECT count(*) FROM samples s WHERE s.attempt_id = a.id) AS stored "
-          "FROM attempts a WHERE stored != a.sample_count ORDER BY a.id");
-  int short_attempts = 0;
-  while (q.next())
-  {
-    if (++short_attempts <= 10)
-      std::cerr << "experience: " << store.path() << ": attempt " << q.i(0) << " recorded " << q.i(1)
-                << " samples, but " << q.i(2) << " are stored\n";
-  }
-  if (short_attempts > 0)
-    std::cerr << "experience: " << store.path() << ": " << short_attempts
-              << " attempt(s) do not hold the samples they recorded\n";
+  const int short_attempts = reportProblems(
+      store,
+      "SELECT a.id, a.sample_count, (SELECT count(*) FROM samples s WHERE s.attempt_id = a.id) AS stored "
+      "FROM attempts a WHERE stored != a.sample_count ORDER BY a.id",
+      [](const Query& q)
+      {
+        return "attempt " + std::to_string(q.i(0)) + " recorded " + std::to_string(q.i(1)) + " samples, but " +
+               std::to_string(q.i(2)) + " are stored";
+      },
+      "attempt(s) do not hold the samples they recorded");
   // Each sample row carries its attempt's state_known (the schema checks the row against its
   // own flag); that the two agree is checked here.
-  Query flags(store.handle(),
-              "SELECT s.attempt_id, s.seq, s.state_known, a.state_known FROM samples s "
-              "LEFT JOIN attempts a ON a.id = s.attempt_id WHERE a.state_known IS NOT s.state_known "
-              "ORDER BY s.attempt_id, s.seq");
-  int mismatched = 0;
-  while (flags.next())
-  {
-    if (++mismatched <= 10)
-      std::cerr << "experience: " << store.path() << ": sample " << flags.i(1) << " of attempt " << flags.i(0)
-                << " has state_known " << flags.i(2) << ", its attempt "
-                << (flags.s(3).empty() ? std::string("does not exist") : "has " + flags.s(3)) << "\n";
-  }
-  if (mismatched > 0)
-    std::cerr << "experience: " << store.path() << ": " << mismatched
-              << " sample(s) disagree with their attempt about whether the state was known\n";
+  const int mismatched = reportProblems(
+      store,
+      "SELECT s.attempt_id, s.seq, s.state_known, a.state_known FROM samples s "
+      "LEFT JOIN attempts a ON a.id = s.attempt_id WHERE a.state_known IS NOT s.state_known "
+      "ORDER BY s.attempt_id, s.seq",
+      [](const Query& q)
+      {
+        return "sample " + std::to_string(q.i(1)) + " of attempt " + std::to_string(q.i(0)) + " has state_known " +
+               std::to_string(q.i(2)) + ", its attempt " + (q.isNull(3) ? "does not exist" : "has " + q.s(3));
+      },
+      "sample(s) disagree with their attempt about whether the state was known");
   return short_attempts > 0 || mismatched > 0 ? 1 : 0;
 }
 
