@@ -321,6 +321,10 @@ void SqliteExperienceStore::createOrMigrateSchema()
                   return;
                 if (version == 0 && objects == 0)
                   sqlite_store::createSchema(db_, path_);
+                else if (version == 0)
+                  throw ExperienceStoreError("experience store " + path_ +
+                                             " is an SQLite database but not an adaptive_bt experience store (another "
+                                             "program created tables in it while it was being opened)");
                 else if (version == 1)
                   sqlite_store::migrateFromVersion1(db_, path_);
                 else
