@@ -41,7 +41,7 @@ const char* const kAttemptsColumns = R"SQL((
 
 // The columns of version 2's samples. Each row carries its attempt's state_known, so that the
 // rule "NULL exactly when unknown" is a CHECK of the row itself: a trigger that looked the
-// attempt up would run a sub-program for every sample (it doubled the cost of recording).
+// attempt up runs a sub-program for every sample (37 % more instructions to record an attempt).
 // The flag costs no payload byte (SQLite stores the integers 0 and 1 in the row header);
 // that it equals the attempt's is what the store writes and `experience check` verifies.
 const char* const kSamplesColumns = R"SQL((
