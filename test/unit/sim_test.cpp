@@ -725,7 +725,7 @@ TEST(TrajectoryExecutor, AbortsWithTheReasonWhenTheArmHasNotArrivedHalfASecondAf
   EXPECT_NEAR(sim.now(), end_s + 0.5, 1.5 * sim.dt());
   EXPECT_GT(std::fabs(sim.q()[0] - target[0]), 0.3);
   EXPECT_THAT(sim.executor().abortReason(), HasSubstr("not arrived"));
-  EXPECT_EQ(sim.executor().abortCause(), sim::TrajectoryExecutor::AbortCause::NOT_ARRIVED);
+  EXPECT_EQ(sim.executor().abortCause(), TrajectoryExecutor::AbortCause::NOT_ARRIVED);
   EXPECT_THAT(sim.executor().abortReason(), HasSubstr("joint1"));
   EXPECT_THAT(sim.executor().abortReason(), ::testing::Not(HasSubstr("joint2")));  // only joints out of tolerance
   EXPECT_LT(sim.executor().progress(sim.now()), 1.0);
