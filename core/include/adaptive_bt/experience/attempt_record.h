@@ -73,11 +73,6 @@ struct AttemptRecord
   std::string ended_by;  ///< the condition that ended it, or "" when none did
   std::string reason;    ///< human-readable
   ReattemptCause cause = ReattemptCause::COUNTED;
-  /// False when the task state was unknown during the attempt (the estimator threw or gave a
-  /// non-finite value). start_state, end_state and every sample's state are then not recorded
-  /// (the store holds NULL for them, flagged by state_known = 0), and the attempt adds nothing
-  /// to effort bins or progress rates. True: every state must be finite.
-  bool state_known = true;
   double started_at_s = 0.0;  ///< clock time at the start
   double duration_s = 0.0;
   std::vector<std::string> joint_names;
