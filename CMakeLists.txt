@@ -177,6 +177,7 @@ add_library(adaptive_bt_lockstep
   sim/lockstep/src/lockstep_host.cpp
   sim/lockstep/src/motion_state.cpp
   sim/lockstep/src/sim_arm_motion.cpp
+  sim/lockstep/src/sim_base_motion.cpp
   sim/lockstep/src/sim_clock.cpp
   sim/lockstep/src/sim_device_state_source.cpp
   sim/lockstep/src/sim_gripper.cpp

@@ -104,3 +104,29 @@ TEST(LockstepHost, ExecutorStatesMapOntoMotionStates)
   EXPECT_EQ(lockstep::toMotionState(S::CANCELED), MotionStatus::State::CANCELED);
   EXPECT_EQ(lockstep::toMotionState(S::IDLE), MotionStatus::State::IDLE);
 }
+
+TEST(LockstepHost, TheBaseWalksArrivesAndStopsOnCancel)
+{
+  lockstep::LockstepHost host(scene("needle_valve"), shippedCatalog());
+  BaseMotion* base = host.resources().find<BaseMotion>();
+  ASSERT_NE(base, nullptr);
+  EXPECT_EQ(base->status().state, MotionStatus::State::IDLE);
+  EXPECT_THAT(base->start(std::nan(""), 0.0, 0.0), ::testing::HasSubstr("not a finite pose"));
+  ASSERT_EQ(base->start(0.3, 0.0, 0.0), "");
+  EXPECT_EQ(base->status().state, MotionStatus::State::RUNNING);
+  int steps = 0;
+  while (base->status().state == MotionStatus::State::RUNNING && steps < 20000)
+  {
+    host.simulator().step();
+    ++steps;
+  }
+  EXPECT_EQ(base->status().state, MotionStatus::State::SUCCEEDED);
+  EXPECT_NEAR(host.simulator().base().nominalPose().translation().x(), 0.3, 1e-6);
+  ASSERT_EQ(base->start(0.0, 0.0, 0.0), "");
+  host.simulator().stepFor(0.2);
+  base->cancel();
+  EXPECT_EQ(base->status().state, MotionStatus::State::CANCELED);
+  const double x = host.simulator().base().nominalPose().translation().x();
+  host.simulator().stepFor(0.5);
+  EXPECT_DOUBLE_EQ(host.simulator().base().nominalPose().translation().x(), x);  // stopped where it was
+}

@@ -85,6 +85,21 @@ public:
   virtual void cancel() = 0;
 };
 
+/// The legged base: walk to a planar pose in the world, poll, cancel (never blocks). In
+/// lockstep it drives the simulator's compliant base; under ROS, the base action of the
+/// hardware nodelet. Threading: tick thread.
+class BaseMotion
+{
+public:
+  virtual ~BaseMotion() = default;
+  /// Starts walking to (x, y, yaw) in the world frame; "" when accepted, else why not.
+  virtual std::string start(double x_m, double y_m, double yaw_rad) = 0;
+  /// RUNNING while walking; SUCCEEDED on arrival; CANCELED after cancel().
+  virtual MotionStatus status() const = 0;
+  /// Stops the base where it is.
+  virtual void cancel() = 0;
+};
+
 /// The gripper: close (grasping what is between the jaws) or open, with a torque limit.
 /// Threading: tick thread; never blocks.
 class GripperControl

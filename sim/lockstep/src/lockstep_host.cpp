@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "adaptive_bt/lockstep/sim_arm_motion.h"
+#include "adaptive_bt/lockstep/sim_base_motion.h"
 #include "adaptive_bt/lockstep/sim_clock.h"
 #include "adaptive_bt/lockstep/sim_device_state_source.h"
 #include "adaptive_bt/lockstep/sim_gripper.h"
@@ -28,6 +29,7 @@ LockstepHost::LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginC
     resources_->add<DeviceStateSource>(std::make_shared<SimDeviceStateSource>(sim_, device_));
   resources_->add<ArmMotion>(std::make_shared<SimArmMotion>(sim_));
   resources_->add<GripperControl>(std::make_shared<SimGripper>(sim_));
+  resources_->add<BaseMotion>(std::make_shared<SimBaseMotion>(sim_));
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
 
   runtime_ = std::make_unique<AdaptiveRuntime>(resources_, std::move(catalog), std::move(options.store));
