@@ -41,13 +41,22 @@ NodeStatus Tree::tickRoot(TickOption option, std::chrono::milliseconds sleep_tim
     if (!timers.empty())
       timers.fireDue();
     status = root_->executeTick();
-    // A node that yielded (or a timer that fired) asked to be ticked again at once.
+    // A node that yielded (or a timer that fired) asked to be ticked again at once. Counted
+    // per pass (one pass is one tickOnce()): a tree whose loop never yields for real must
+    // not hold the caller, e.g. a safety monitor, inside one tick.
+    size_t reticks = 0;
     while (option != TickOption::EXACTLY_ONCE && status == NodeStatus::RUNNING)
     {
       if (!timers.empty())
         timers.fireDue();
       if (!context_->wake_up)
         break;
+      if (reticks == wake_up_budget_)
+      {
+        reportSpentWakeUpBudget();  // the wake-up stays pending for the next tickOnce()
+        break;
+      }
+      ++reticks;
       context_->wake_up = false;
       status = root_->executeTick();
     }
@@ -57,6 +66,25 @@ NodeStatus Tree::tickRoot(TickOption option, std::chrono::milliseconds sleep_tim
       sleep(sleep_time);
   }
   return status;
+}
+
+void Tree::reportSpentWakeUpBudget() const
+{
+  if (!log_sink_)
+    return;
+  std::string who = "no node";
+  if (const TreeNode* node = context_->wake_up_requester)
+  {
+    who = "node '" + node->fullPath() + "' (" + node->registrationName() + ", declared at " +
+          (node->config().file.empty() ? std::string("<text>") : node->config().file) + ":" +
+          std::to_string(node->config().line) + ")";
+  }
+  log_sink_(LogLevel::WARNING,
+            "tickOnce(): the wake-up budget of " + std::to_string(wake_up_budget_) +
+                " immediate re-ticks is spent and " + who +
+                " still asks to be ticked again; returning RUNNING, the next tickOnce() continues. A loop whose "
+                "child completes at once never yields (e.g. Repeat num_cycles=\"-1\" over a synchronous action); "
+                "if the tree is meant to loop this long in one tick, raise Tree::setWakeUpBudget()");
 }
 
 void Tree::haltTree()

@@ -35,6 +35,8 @@ inline void adaptiveTaskInput(const uint8_t* data, size_t size)
     runtime.install(factory);
     adaptive_bt::registerTestLeaves(factory, nullptr);
     adaptive_bt::Tree tree = factory.createTreeFromText(text);
+    // A tree that never yields is cut by the wake-up budget; its warning is expected here.
+    tree.setLogSink(nullptr);
     for (int i = 0; i < 8; ++i)
       tree.tickExactlyOnce();
     tree.tickOnce();

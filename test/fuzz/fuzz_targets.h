@@ -28,6 +28,8 @@ inline void xmlLoaderInput(const uint8_t* data, size_t size)
   try
   {
     adaptive_bt::Tree tree = factory->createTreeFromText(text);
+    // A tree that never yields is cut by the wake-up budget; its warning is expected here.
+    tree.setLogSink(nullptr);
     for (int i = 0; i < 4; ++i)
       tree.tickExactlyOnce();
     tree.tickOnce();

@@ -154,3 +154,140 @@ TEST(SubTreeNode, PassesChildStatusAndPropagatesHalt)
   EXPECT_EQ(r.run("t,halt,t,t"), lines({ "tick 1 -> RUNNING | A:R", "haltTree() | halt(A)",
                                          "tick 2 -> SUCCESS | A:S B:S", "tick 3 -> SUCCESS | A:S B:S" }));
 }
+
+//------------------------------------------------------------------------------ wake-up budget
+namespace
+{
+struct LoggedRunner : TraceRunner
+{
+  void load(const std::string& xml)
+  {
+    TraceRunner::load(xml);
+    tree.setLogSink([this](LogLevel level, const std::string& message)
+                    { log.push_back(std::string(toStr(level)) + ": " + message); });
+  }
+  std::vector<std::string> log;
+};
+
+std::string repeated(const std::string& item, size_t n)
+{
+  std::string out;
+  for (size_t i = 0; i < n; ++i)
+    out += (i ? " " : "") + item;
+  return out;
+}
+}  // namespace
+
+TEST(WakeUpBudget, RepeatForeverOverASynchronousChildReturnsRunningAndNamesTheNode)
+{
+  LoggedRunner r;
+  r.load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+<BehaviorTree ID="Main"><Sequence><SubTree ID="Inner"/></Sequence></BehaviorTree>
+<BehaviorTree ID="Inner">
+  <Repeat name="forever" num_cycles="-1"><TestAction name="A" script="S"/></Repeat>
+</BehaviorTree></root>)");
+  ASSERT_EQ(r.tree.wakeUpBudget(), Tree::kDefaultWakeUpBudget);
+  // The first tick and kDefaultWakeUpBudget immediate re-ticks, each one success of A.
+  const std::string events = repeated("A:S", Tree::kDefaultWakeUpBudget + 1);
+  EXPECT_EQ(r.run("T"), lines({ ("tick 1 -> RUNNING | " + events).c_str() }));
+  EXPECT_TRUE(r.tree.wakeUpPending());
+  ASSERT_EQ(r.log.size(), 1u);
+  EXPECT_EQ(r.log[0],
+            "WARNING: tickOnce(): the wake-up budget of 1000 immediate re-ticks is spent and node "
+            "'Main/Inner/forever' (Repeat, declared at <text>:4) still asks to be ticked again; returning RUNNING, "
+            "the next tickOnce() continues. A loop whose child completes at once never yields (e.g. Repeat "
+            "num_cycles=\"-1\" over a synchronous action); if the tree is meant to loop this long in one tick, raise "
+            "Tree::setWakeUpBudget()");
+  // The next tickOnce() goes on repeating, and is bounded the same way.
+  EXPECT_EQ(r.run("T"), lines({ ("tick 2 -> RUNNING | " + events).c_str() }));
+  EXPECT_EQ(r.log.size(), 2u);
+}
+
+TEST(WakeUpBudget, RetryForeverOverASynchronousChildContinuesInTheNextTickOnce)
+{
+  LoggedRunner r;
+  r.load(wrapMain(R"(<RetryUntilSuccessful name="retry" num_attempts="-1">
+    <TestAction name="A" script="F,F,F,F,F,F,S"/></RetryUntilSuccessful>)"));
+  r.tree.setWakeUpBudget(4);
+  EXPECT_EQ(r.run("T,T,T"), lines({ "tick 1 -> RUNNING | A:F A:F A:F A:F A:F", "tick 2 -> SUCCESS | A:F A:S",
+                                    "tick 3 -> SUCCESS | A:S" }));
+  ASSERT_EQ(r.log.size(), 1u);
+  EXPECT_NE(r.log[0].find("the wake-up budget of 4 immediate re-ticks is spent and node 'Main/retry' "
+                          "(RetryUntilSuccessful, declared at <text>:1)"),
+            std::string::npos)
+      << r.log[0];
+}
+
+TEST(WakeUpBudget, RetryForeverWithTheDefaultBudgetReturnsRunning)
+{
+  LoggedRunner r;
+  r.load(
+      wrapMain(R"(<RetryUntilSuccessful num_attempts="-1"><TestAction name="A" script="F"/></RetryUntilSuccessful>)"));
+  EXPECT_EQ(r.run("T"), lines({ ("tick 1 -> RUNNING | " + repeated("A:F", Tree::kDefaultWakeUpBudget + 1)).c_str() }));
+  ASSERT_EQ(r.log.size(), 1u);
+  EXPECT_NE(r.log[0].find("node 'Main/RetryUntilSuccessful' (RetryUntilSuccessful"), std::string::npos) << r.log[0];
+}
+
+TEST(WakeUpBudget, ALoopThatFitsTheBudgetIsNotCut)
+{
+  LoggedRunner r;
+  r.load(wrapMain(R"(<Repeat num_cycles="4"><TestAction name="A" script="S"/></Repeat>)"));
+  r.tree.setWakeUpBudget(3);
+  EXPECT_EQ(r.run("T"), lines({ "tick 1 -> SUCCESS | A:S A:S A:S A:S" }));
+  EXPECT_TRUE(r.log.empty()) << r.log.front();
+}
+
+TEST(WakeUpBudget, CountsEveryReTickOfOneTickOnce)
+{
+  LoggedRunner r;
+  r.load(wrapMain(R"(<Sequence>
+    <Repeat num_cycles="4"><TestAction name="A" script="S"/></Repeat>
+    <SequenceWithMemory><TestAction name="B" script="S"/><TestAction name="C" script="S"/>
+      <TestAction name="D" script="S"/><TestAction name="E" script="S"/></SequenceWithMemory>
+  </Sequence>)"));
+  r.tree.setWakeUpBudget(3);
+  // Three yields of Repeat, then three of SequenceWithMemory: each loop fits on its own, but
+  // the budget is per tickOnce(), so the second loop is cut after its first child.
+  EXPECT_EQ(r.run("T,T"), lines({ "tick 1 -> RUNNING | A:S A:S A:S A:S B:S", "tick 2 -> SUCCESS | C:S D:S E:S" }));
+  ASSERT_EQ(r.log.size(), 1u);
+  EXPECT_NE(r.log[0].find("node 'Main/SequenceWithMemory' (SequenceWithMemory, declared at <text>:3)"),
+            std::string::npos)
+      << r.log[0];
+}
+
+TEST(WakeUpBudget, AppliesToEachPassOfTickWhileRunning)
+{
+  LoggedRunner r;
+  r.load(wrapMain(
+      R"(<RetryUntilSuccessful num_attempts="-1"><TestAction name="A" script="F,F,F,F,F,S"/></RetryUntilSuccessful>)"));
+  r.tree.setWakeUpBudget(2);
+  EXPECT_EQ(r.tree.tickWhileRunning(std::chrono::milliseconds(0)), NodeStatus::SUCCESS);
+  EXPECT_EQ(r.recorder.take(), "A:F A:F A:F A:F A:F A:S");
+  EXPECT_EQ(r.log.size(), 1u);
+}
+
+TEST(WakeUpBudget, ZeroBudgetTicksOnceAndLeavesTheWakeUpPending)
+{
+  LoggedRunner r;
+  r.load(wrapMain(R"(<Repeat num_cycles="2"><TestAction name="A" script="S"/></Repeat>)"));
+  r.tree.setWakeUpBudget(0);
+  EXPECT_EQ(r.run("T"), lines({ "tick 1 -> RUNNING | A:S" }));
+  EXPECT_TRUE(r.tree.wakeUpPending());
+  EXPECT_EQ(r.log.size(), 1u);
+}
+
+TEST(WakeUpBudget, DefaultSinkWritesTheWarningToStderr)
+{
+  TraceRunner r;
+  r.load(wrapMain(R"(<Repeat name="forever" num_cycles="-1"><TestAction name="A" script="S"/></Repeat>)"));
+  r.tree.setWakeUpBudget(1);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(r.tree.tickOnce(), NodeStatus::RUNNING);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err.rfind("[adaptive_bt] WARNING: tickOnce(): the wake-up budget of 1 immediate re-ticks is spent and "
+                      "node 'Main/forever' (Repeat",
+                      0),
+            0u)
+      << err;
+  EXPECT_EQ(err.back(), '\n');
+}

@@ -8,6 +8,7 @@
 
 #include "adaptive_bt/core/blackboard.h"
 #include "adaptive_bt/core/clock.h"
+#include "adaptive_bt/core/log_sink.h"
 #include "adaptive_bt/core/node_manifest.h"
 #include "adaptive_bt/core/tree_node.h"
 
@@ -21,8 +22,13 @@ struct XmlElement;
 /// - tickExactlyOnce(): one root tick;
 /// - tickOnce(): one root tick, repeated at once while the tree is RUNNING and a node asked
 ///   for a wake-up (SequenceWithMemory, Repeat and RetryUntilSuccessful yield after a
-///   synchronous child; timers wake the tree when they fire);
-/// - tickWhileRunning(): tickOnce() until the root completes, sleeping between ticks.
+///   synchronous child; timers wake the tree when they fire), at most wakeUpBudget() times:
+///   a tree that never stops asking (Repeat num_cycles="-1" over a child that completes at
+///   once) makes tickOnce() return RUNNING with the wake-up still pending, and the node that
+///   asked last is named in the log; the next tickOnce() continues where this one stopped.
+///   BehaviorTree.CPP 4.10 has no such bound and loops forever;
+/// - tickWhileRunning(): tickOnce() until the root completes, sleeping between ticks (the
+///   budget applies to each of its tickOnce() passes).
 /// A root that completes is set back to IDLE, so the next tick starts it again.
 ///
 /// Threading: a tree is used from one thread at a time.
@@ -67,6 +73,21 @@ public:
   /// True when a node requested a wake-up that no tickOnce() has consumed yet.
   bool wakeUpPending() const { return context_->wake_up; }
 
+  /// Default of wakeUpBudget(). A trace recorded from BehaviorTree.CPP needs far fewer: a
+  /// SequenceWithMemory of N synchronous children re-ticks N-1 times, Repeat num_cycles=N
+  /// over a synchronous child N-1 times. 1000 root ticks of the trees we run (tens of nodes,
+  /// about 1 us each) stay within one 2 ms control step, so a tree that never yields delays
+  /// a safety monitor by one step, not forever.
+  static constexpr size_t kDefaultWakeUpBudget = 1000;
+  /// How many times one tickOnce() may tick the root again at once because a node asked for
+  /// a wake-up (the first tick is not counted). 0 makes tickOnce() tick the root once, like
+  /// tickExactlyOnce(), and report each wake-up it leaves pending.
+  void setWakeUpBudget(size_t max_immediate_reticks) { wake_up_budget_ = max_immediate_reticks; }
+  size_t wakeUpBudget() const { return wake_up_budget_; }
+
+  /// Receives the tree's diagnostics (default: logToStderr). An empty function drops them.
+  void setLogSink(LogSink sink) { log_sink_ = std::move(sink); }
+
   /// The tree written back as BT.CPP-format XML (one <BehaviorTree> per SubTree used).
   std::string toXml() const;
 
@@ -82,6 +103,7 @@ private:
     WHILE_RUNNING
   };
   NodeStatus tickRoot(TickOption option, std::chrono::milliseconds sleep_time);
+  void reportSpentWakeUpBudget() const;
 
   // Destroyed last: shared libraries whose code the nodes run (plugins).
   std::vector<std::shared_ptr<void>> keep_alive_;
@@ -94,6 +116,8 @@ private:
   TreeNode* root_ = nullptr;
   Blackboard::Ptr root_blackboard_;
   std::string main_tree_id_;
+  size_t wake_up_budget_ = kDefaultWakeUpBudget;
+  LogSink log_sink_ = logToStderr;
 };
 
 }  // namespace adaptive_bt

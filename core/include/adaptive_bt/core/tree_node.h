@@ -37,6 +37,9 @@ struct TreeContext
   StatusObserver* observer = nullptr;
   /// Set by emitWakeUpSignal(); consumed by Tree::tickOnce() to tick again at once.
   bool wake_up = false;
+  /// The node that called emitWakeUpSignal() last, named when tickOnce() spends its
+  /// wake-up budget (Tree::setWakeUpBudget()).
+  const TreeNode* wake_up_requester = nullptr;
 };
 
 /// Order of the pre-condition attributes, as BehaviorTree.CPP evaluates them.
@@ -151,11 +154,14 @@ public:
 
   /// True in a tree: control nodes then yield after a synchronous child (see Tree::tickOnce()).
   bool requiresWakeUp() const { return config_.context != nullptr; }
-  /// Asks Tree::tickOnce() to tick the root again immediately.
+  /// Asks Tree::tickOnce() to tick the root again immediately (within its wake-up budget).
   void emitWakeUpSignal()
   {
     if (config_.context)
+    {
       config_.context->wake_up = true;
+      config_.context->wake_up_requester = this;
+    }
   }
   /// The tree's timer queue and clock (nullptr outside a tree).
   TimerQueue* timers() const { return config_.context ? &config_.context->timers : nullptr; }

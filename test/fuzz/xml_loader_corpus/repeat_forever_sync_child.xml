@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="M"><Repeat num_cycles="-1"><TestAction name="A" script="R,S"/></Repeat></BehaviorTree></root>

@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="M"><RetryUntilSuccessful num_attempts="-1"><TestAction name="A" script="F"/></RetryUntilSuccessful></BehaviorTree></root>
