@@ -56,7 +56,6 @@ add_library(adaptive_bt_core
 target_include_directories(adaptive_bt_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(adaptive_bt_core PRIVATE tinyxml2::tinyxml2)
 
 # The experience store (SQLite stays private to it).
 add_library(adaptive_bt_experience
@@ -166,6 +165,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(action_nodes_test test/unit/action_nodes_test.cpp)
   abt_add_unit_test(semantics_examples_test test/unit/semantics_examples_test.cpp)
   abt_add_unit_test(loader_test test/unit/loader_test.cpp)
+  # tinyxml2 (BT.CPP's parser) is the reference the engine's own XML reader is checked against.
+  abt_add_unit_test(xml_reader_test test/unit/xml_reader_test.cpp)
+  target_link_libraries(xml_reader_test tinyxml2::tinyxml2)
+  target_compile_definitions(xml_reader_test PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    ABT_BENCH_TREES_DIR="${ABT_BENCH_TREES_DIR}")
   abt_add_unit_test(ports_test test/unit/ports_test.cpp)
   abt_add_unit_test(random_tree_test test/unit/random_tree_test.cpp)
   abt_add_unit_test(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp)

@@ -51,6 +51,176 @@ TEST(LoaderErrors, MalformedXmlGivesFileAndLine)
   EXPECT_THAT(msg, HasSubstr("malformed XML"));
 }
 
+// Malformed XML is explained in plain words (which element, which line), never as a parser's
+// internal error code. Each message is stated whole.
+TEST(MalformedXml, UnclosedElementIsNamedWithTheLineItOpensOn)
+{
+  EXPECT_EQ(loadError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n</BehaviorTree></root>"),
+            "tree.xml:3: malformed XML: element <Sequence> opened at line 3 is never closed: </BehaviorTree> at "
+            "line 4 closes <BehaviorTree> (opened at line 2) first");
+  EXPECT_EQ(loadError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n  <AlwaysSuccess/>\n</BehaviorTree>\n"),
+            "tree.xml:1: malformed XML: element <root> opened at line 1 is never closed; the document ends before "
+            "its </root>");
+}
+
+TEST(MalformedXml, MismatchedClosingTag)
+{
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\">\n<Sequence>\n  <AlwaysSuccess/>\n</Fallback>\n"
+                      "</BehaviorTree></root>"),
+            "tree.xml:5: malformed XML: the closing tag </Fallback> at line 5 does not match the open element "
+            "<Sequence> (opened at line 3)");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n</root>\n</extra>"),
+            "tree.xml:4: malformed XML: the closing tag </extra> at line 4 has no matching opening tag");
+}
+
+TEST(MalformedXml, BadAttributeSyntax)
+{
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\" name>\n<AlwaysSuccess/></BehaviorTree></root>"),
+            "tree.xml:2: malformed XML: attribute 'name' of <BehaviorTree> at line 2 has no value; expected "
+            "name=\"...\"");
+  EXPECT_EQ(
+      loadError("<root>\n<BehaviorTree ID=\"Main\">\n<AlwaysSuccess name=\"a\" name=\"b\"/></BehaviorTree></root>"),
+      "tree.xml:3: malformed XML: attribute 'name' of <AlwaysSuccess> at line 3 is given twice");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\">\n<AlwaysSuccess =\"b\"/></BehaviorTree></root>"),
+            "tree.xml:3: malformed XML: unexpected '=' in the start tag <AlwaysSuccess> at line 3; expected an "
+            "attribute (name=\"value\"), '>' or '/>'");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\">\n<AlwaysSuccess\n</BehaviorTree></root>"),
+            "tree.xml:3: malformed XML: the start tag <AlwaysSuccess> at line 3 is never closed: '<' at line 4 comes "
+            "before its '>' or '/>'");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\">\n< AlwaysSuccess/></BehaviorTree></root>"),
+            "tree.xml:3: malformed XML: '<' at line 3 is followed by a space; an element name must follow '<' "
+            "directly (write &lt; for a literal '<' in text)");
+}
+
+TEST(MalformedXml, MissingQuotes)
+{
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=Main>\n<AlwaysSuccess/></BehaviorTree></root>"),
+            "tree.xml:2: malformed XML: the value of attribute 'ID' of <BehaviorTree> at line 2 is not in quotes; "
+            "expected ID=\"Main\"");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main>\n<AlwaysSuccess/></BehaviorTree></root>"),
+            "tree.xml:2: malformed XML: the value of attribute 'ID' of <BehaviorTree> at line 2 has no closing \" "
+            "(the document ends first)");
+  // The missing quote takes markup into the value, and the error shows further on.
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main>\n<AlwaysSuccess name=\"a\"/></BehaviorTree></root>"),
+            "tree.xml:3: malformed XML: attribute 'a' of <BehaviorTree> at line 3 has no value; expected a=\"...\"; "
+            "the value of attribute 'ID' opened at line 2 runs across lines and contains '<': is its closing quote "
+            "missing?");
+}
+
+TEST(MalformedXml, AnythingButCommentsAfterTheRoot)
+{
+  const std::string tree =
+      "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n</root>\n";
+  EXPECT_EQ(loadError(tree + "<!-- a comment may follow -->\ntrailing text"),
+            "tree.xml:5: malformed XML: text 'trailing text' at line 5 comes after the root element (opened at line "
+            "1, closed at line 3); a document has exactly one root element and only comments may follow it");
+  EXPECT_EQ(loadError(tree + "<BehaviorTree ID=\"Lost\"><AlwaysSuccess/></BehaviorTree>"),
+            "tree.xml:4: malformed XML: element <BehaviorTree> at line 4 comes after the root element (opened at "
+            "line 1, closed at line 3); a document has exactly one root element and only comments may follow it");
+  EXPECT_EQ(loadError("stray <root/>"),
+            "tree.xml:1: malformed XML: text 'stray <root/>' at line 1 comes before the root element; a document "
+            "starts with its root element, e.g. <root BTCPP_format=\"4\">");
+  EXPECT_EQ(loadError(tree + "<!-- fine -->\n"), "NO ERROR");
+}
+
+TEST(MalformedXml, EmptyDocument)
+{
+  const std::string expected =
+      "tree.xml:1: malformed XML: the document is empty (no element); expected <root BTCPP_format=\"4\">";
+  EXPECT_EQ(loadError(""), expected);
+  EXPECT_EQ(loadError("  \n\t\n"), expected);
+  EXPECT_EQ(loadError("<?xml version=\"1.0\"?>\n<!-- only a comment -->\n"), expected);
+}
+
+TEST(MalformedXml, BadCharacterReferences)
+{
+  const std::string advice = "; write &#DDDD; or &#xHHHH; (or &amp; for a literal '&')";
+  const std::pair<const char*, std::string> cases[] = {
+    { "\n<Script code=\"x := &#xZZ;\"/>",
+      "tree.xml:2: malformed XML: bad character reference '&#xZZ;' at line 2: expected hexadecimal digits and then "
+      "';'" },
+    { "<Script code=\"x := &#65\"/>",
+      "tree.xml:1: malformed XML: bad character reference '&#65' at line 1: expected decimal digits and then ';'" },
+    { "<Script code=\"x := &#0;\"/>",
+      "tree.xml:1: malformed XML: bad character reference '&#0;' at line 1: it names no character allowed in XML" },
+    { "<Script code=\"x := &#99999999999;\"/>",
+      "tree.xml:1: malformed XML: bad character reference '&#99999999999;' at line 1: it names no character allowed "
+      "in XML" },
+  };
+  for (const auto& [body, expected] : cases)
+    EXPECT_EQ(loadError(wrapMain(body)), expected + advice);
+}
+
+TEST(MalformedXml, UnclosedCommentAndCData)
+{
+  EXPECT_EQ(loadError("<root>\n<!-- never closed\n<BehaviorTree ID=\"Main\"/></root>"),
+            "tree.xml:2: malformed XML: the comment opened at line 2 is never closed; expected '-->'");
+  EXPECT_EQ(loadError("<root>\n<BehaviorTree ID=\"Main\"><![CDATA[ x < y </BehaviorTree></root>"),
+            "tree.xml:2: malformed XML: the CDATA section opened at line 2 is never closed; expected ']]>'");
+}
+
+TEST(MalformedXml, TooDeep)
+{
+  std::string body;
+  for (int i = 0; i < 120; ++i)
+    body += "<Inverter>\n";
+  EXPECT_EQ(loadError(wrapMain(body)),
+            "tree.xml:99: malformed XML: elements are nested more than 100 deep at line 99; no behavior tree is "
+            "that deep");
+}
+
+// What BehaviorTree.CPP (through tinyxml2) reads in attribute values, read the same here, so a
+// tree written for it loads unchanged: raw '<', '>' and '&' in scripts, entities, references.
+TEST(XmlValues, ScriptsWithRawOperatorsReadAsInBtCpp)
+{
+  TraceRunner r;
+  r.load(wrapMain(R"(<Sequence>
+    <Script code="a := 1; b := 2"/>
+    <Script code="c := (a < b && b > a) ? 'yes' : 'no'; d := (a &lt; b &amp;&amp; true) ? 'yes' : 'no'"/>
+    <Script code="f := a
+      + b"/>
+  </Sequence>)"));
+  r.run("t");
+  const auto& bb = *r.tree.rootBlackboard();
+  EXPECT_EQ(bb.get<std::string>("c"), "yes");
+  EXPECT_EQ(bb.get<std::string>("d"), "yes");
+  EXPECT_EQ(bb.get<double>("f"), 3.0);
+}
+
+TEST(XmlValues, EntitiesAndCharacterReferences)
+{
+  const XmlElement e =
+      parseXml(R"(<a v="&lt;&gt;&amp;&quot;&apos; &#65;&#x42;&#xe9;&#x1F600; &unknown; & &amp" w='"'/>)", "f.xml");
+  EXPECT_EQ(*e.attribute("v"), "<>&\"' AB\xC3\xA9\xF0\x9F\x98\x80 &unknown; & &amp");
+  EXPECT_EQ(*e.attribute("w"), "\"");
+}
+
+TEST(XmlValues, ByteOrderMarkDeclarationCommentsAndCrLf)
+{
+  NodeFactory f;
+  const Tree tree = f.createTreeFromText(
+      "\xEF\xBB\xBF<?xml version=\"1.0\" encoding=\"UTF-8\"?>\r\n<!-- c -->\r\n<!DOCTYPE root>\r\n"
+      "<root BTCPP_format=\"4\">\r\n<BehaviorTree ID=\"Main\">\r\n<Script name=\"s\" code=\"x := 1\r\n\"/>\r\n"
+      "</BehaviorTree>\r\n</root>\r\n");
+  ASSERT_EQ(tree.nodes().size(), 1u);
+  EXPECT_EQ(tree.nodes()[0]->config().line, 6);
+  EXPECT_EQ(*findRemap(tree.nodes()[0]->config().input_ports, "code"), "x := 1\n");
+}
+
+TEST(XmlValues, TextIsCollapsedAndKeptOnlyWithoutChildElements)
+{
+  const XmlElement e = parseXml(
+      "<a>\n  <b>  two \n\t words  </b><c><!-- first -->text</c><d>x<e/></d><f><![CDATA[ keep  <this> ]]></f></a>",
+      "f.xml");
+  ASSERT_EQ(e.children.size(), 4u);
+  EXPECT_EQ(e.text, "");
+  EXPECT_EQ(e.children[0].text, "two words");
+  EXPECT_EQ(e.children[1].text, "text");  // comments are skipped, as tinyxml2's GetText() does
+  EXPECT_EQ(e.children[2].text, "");      // has a child element
+  EXPECT_EQ(e.children[3].text, " keep  <this> ");
+  EXPECT_EQ(e.children[0].line, 2);
+}
+
 TEST(LoaderErrors, WrongRootAndFormat)
 {
   EXPECT_THAT(loadError("<tree/>"),

@@ -73,11 +73,12 @@ public:
   /// True when a node requested a wake-up that no tickOnce() has consumed yet.
   bool wakeUpPending() const { return context_->wake_up; }
 
-  /// Default of wakeUpBudget(). A trace recorded from BehaviorTree.CPP needs far fewer: a
-  /// SequenceWithMemory of N synchronous children re-ticks N-1 times, Repeat num_cycles=N
-  /// over a synchronous child N-1 times. 1000 root ticks of the trees we run (tens of nodes,
-  /// about 1 us each) stay within one 2 ms control step, so a tree that never yields delays
-  /// a safety monitor by one step, not forever.
+  /// Default of wakeUpBudget(). Legitimate trees need far fewer in one tick: a
+  /// SequenceWithMemory of N synchronous children re-ticks N-1 times, Repeat num_cycles=N over
+  /// a synchronous child N-1 times, every BT.CPP trace of BT_SEMANTICS_EXAMPLES.md at most
+  /// once. And 1000 root ticks of a 100-node tree take about 0.8 ms (flat_sequence_100 bench),
+  /// within one 2 ms control step: a tree that never yields delays a safety monitor by about
+  /// one step, not forever.
   static constexpr size_t kDefaultWakeUpBudget = 1000;
   /// How many times one tickOnce() may tick the root again at once because a node asked for
   /// a wake-up (the first tick is not counted). 0 makes tickOnce() tick the root once, like
