@@ -8,6 +8,7 @@
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/core/script.h"
 #include "adaptive_bt/core/test_leaves.h"
+#include "adaptive_bt/core/xml_document.h"
 
 using namespace adaptive_bt;
 
@@ -62,6 +63,15 @@ static void BM_LoadHierarchical1000(benchmark::State& state)
   }
 }
 BENCHMARK(BM_LoadHierarchical1000)->Unit(benchmark::kMicrosecond);
+
+static void BM_ParseXmlHierarchical1000(benchmark::State& state)
+{
+  // The XML reading alone (text to elements), the first part of BM_LoadHierarchical1000.
+  const std::string text = readTree("hierarchical_1000.xml");
+  for (auto _ : state)
+    benchmark::DoNotOptimize(parseXml(text, "hierarchical_1000.xml"));
+}
+BENCHMARK(BM_ParseXmlHierarchical1000)->Unit(benchmark::kMicrosecond);
 
 static void BM_PreconditionScriptTick(benchmark::State& state)
 {

@@ -16,11 +16,15 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const char* const kWrapperTags[] = { "Action", "Condition", "Control", "Decorator" };
+// Compared as string views, which test the length first: these run for every element.
+constexpr StringView kSubTreeTag = "SubTree";
+constexpr StringView kNameAttribute = "name";
+constexpr StringView kIdAttribute = "ID";
+constexpr StringView kWrapperTags[] = { "Action", "Condition", "Control", "Decorator" };
 
 bool isWrapperTag(StringView tag)
 {
-  for (const char* w : kWrapperTags)
+  for (StringView w : kWrapperTags)
     if (tag == w)
       return true;
   return false;
@@ -255,8 +259,19 @@ void NodeFactory::setPackageResolver(std::function<std::string(const std::string
 //------------------------------------------------------------------------------------ loading
 namespace
 {
+/// The canonical path of a file, for comparing includes (the path as given if it has none).
+std::string canonicalKey(const fs::path& path)
+{
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  return ec ? path.string() : canonical.string();
+}
+
 struct LoadState
 {
+  /// The top document's file; made canonical only when it includes a file (that costs
+  /// system calls, and most documents include nothing).
+  std::string top_file;
   std::vector<std::string> include_stack;
   std::vector<std::string> new_trees;
 };
@@ -376,9 +391,15 @@ public:
     for (size_t i = 0; i < tree_ids.size(); ++i)
     {
       const std::string id = tree_ids[i];
-      XmlElement expanded = *lib_.trees.at(id);
-      expand(expanded, 0);
-      lib_.trees[id] = std::make_shared<const XmlElement>(std::move(expanded));
+      const XmlElement& tree = *lib_.trees.at(id);
+      // Copied only when a macro element is to be rewritten: most trees have none, and the
+      // copy of a large tree costs as much as parsing it.
+      if (hasMacroElement(tree))
+      {
+        XmlElement expanded = tree;
+        expand(expanded, 0);
+        lib_.trees[id] = std::make_shared<const XmlElement>(std::move(expanded));
+      }
       tree_ids.insert(tree_ids.end(), pending_trees_.begin(), pending_trees_.end());
       pending_trees_.clear();
     }
@@ -436,9 +457,9 @@ private:
       const fs::path base = file_name.empty() ? fs::current_path() : fs::path(file_name).parent_path();
       target = base / target;
     }
-    std::error_code ec;
-    const fs::path canonical = fs::weakly_canonical(target, ec);
-    const std::string key = ec ? target.string() : canonical.string();
+    if (state.include_stack.empty() && !state.top_file.empty())
+      state.include_stack.push_back(canonicalKey(state.top_file));
+    const std::string key = canonicalKey(target);
     if (std::find(state.include_stack.begin(), state.include_stack.end(), key) != state.include_stack.end())
       throw LoadError(file_name, inc.line, "recursive <include> of " + key);
     if (state.include_stack.size() > 64)
@@ -505,6 +526,18 @@ private:
     }
   }
 
+  bool hasMacroElement(const XmlElement& e) const
+  {
+    if (f_.expanders_.empty())
+      return false;
+    if (f_.expanders_.count(e.tag))
+      return true;
+    for (const XmlElement& c : e.children)
+      if (hasMacroElement(c))
+        return true;
+    return false;
+  }
+
   void expand(XmlElement& e, int depth)
   {
     if (depth > 64)
@@ -538,7 +571,7 @@ private:
   void validateNode(const XmlElement& e)
   {
     const std::string& file = e.fileName();
-    if (e.tag == "SubTree")
+    if (e.tag == kSubTreeTag)
     {
       const std::string* id = e.attribute("ID");
       if (!id)
@@ -584,14 +617,14 @@ private:
       return;
     }
 
-    std::string id = e.tag;
+    const std::string* id_ptr = &e.tag;
     if (isWrapperTag(e.tag))
     {
-      const std::string* idattr = e.attribute("ID");
-      if (!idattr)
+      id_ptr = e.attribute("ID");
+      if (!id_ptr)
         throw LoadError(file, e.line, "<" + e.tag + "> needs an ID attribute naming a registered node");
-      id = *idattr;
     }
+    const std::string& id = *id_ptr;
     const NodeFactory::Registration* reg = f_.registration(id);
     if (!reg || reg->manifest->type == NodeType::SUBTREE)
     {
@@ -620,7 +653,7 @@ private:
     }
     for (const auto& [name, value] : e.attributes)
     {
-      if (name == "name" || (name == "ID" && isWrapperTag(e.tag)))
+      if (name == kNameAttribute || (name == kIdAttribute && isWrapperTag(e.tag)))
         continue;
       if (!name.empty() && name.front() == '_')
       {
@@ -693,7 +726,7 @@ private:
 
   void collectSubtrees(const XmlElement& e, std::vector<std::string>& stack)
   {
-    if (e.tag == "SubTree")
+    if (e.tag == kSubTreeTag)
     {
       checkRecursion(*e.attribute("ID"), stack, &e);
       return;
@@ -713,10 +746,12 @@ private:
     cfg.context = tree_->context_.get();
     cfg.uid = next_uid_++;
     cfg.path = prefix + name;
-    cfg.file = e.fileName();
+    cfg.file = e.file;
     cfg.line = e.line;
     for (const auto& [attr, value] : e.attributes)
     {
+      if (attr.empty() || attr.front() != '_')
+        continue;
       const int pre = preConditionIndex(attr);
       if (pre >= 0)
         cfg.pre_conditions[size_t(pre)] = value;
@@ -759,7 +794,7 @@ private:
 
   TreeNode* build(const XmlElement& e, const Blackboard::Ptr& bb, const std::string& prefix)
   {
-    if (e.tag == "SubTree")
+    if (e.tag == kSubTreeTag)
       return buildSubtree(e, bb, prefix);
 
     const std::string& id = isWrapperTag(e.tag) ? *e.attribute("ID") : e.tag;
@@ -772,7 +807,7 @@ private:
     NodeConfig cfg = baseConfig(e, bb, &m, prefix, name);
     for (const auto& [attr, value] : e.attributes)
     {
-      if (attr == "name" || attr == "ID" || (!attr.empty() && attr.front() == '_'))
+      if (attr == kNameAttribute || attr == kIdAttribute || (!attr.empty() && attr.front() == '_'))
         continue;
       const PortInfo* port = findPort(m.ports, attr);
       if (!port)
@@ -825,6 +860,7 @@ private:
       if (!control)
         throw LoadError(e.fileName(), e.line,
                         "'" + id + "' is registered as a Control node but does not derive from ControlNode");
+      control->reserveChildren(e.children.size());
       for (const XmlElement& c : e.children)
         control->addChild(build(c, bb, prefix));
     }
@@ -927,12 +963,7 @@ NodeFactory::Library NodeFactory::loadDocument(const std::string& xml, const std
   lib.subtree_models = registered_trees_.subtree_models;
   TreeBuilder builder(*this, lib);
   LoadState state;
-  if (!file_name.empty())
-  {
-    std::error_code ec;
-    const fs::path canonical = fs::weakly_canonical(file_name, ec);
-    state.include_stack.push_back(ec ? file_name : canonical.string());
-  }
+  state.top_file = file_name;
   builder.loadText(xml, file_name, state, true);
   builder.expandAndValidate(state.new_trees);
   return lib;

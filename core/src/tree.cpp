@@ -76,7 +76,7 @@ void Tree::reportSpentWakeUpBudget() const
   if (const TreeNode* node = context_->wake_up_requester)
   {
     who = "node '" + node->fullPath() + "' (" + node->registrationName() + ", declared at " +
-          (node->config().file.empty() ? std::string("<text>") : node->config().file) + ":" +
+          (node->config().fileName().empty() ? std::string("<text>") : node->config().fileName()) + ":" +
           std::to_string(node->config().line) + ")";
   }
   log_sink_(LogLevel::WARNING,

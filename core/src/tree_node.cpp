@@ -48,7 +48,17 @@ struct TreeNode::ConditionScripts
   std::array<std::unique_ptr<Script>, size_t(PostCond::COUNT_)> post;
 };
 
-TreeNode::TreeNode(std::string name, NodeConfig config) : name_(std::move(name)), config_(std::move(config))
+TreeNode::TreeNode(const std::string& name, const NodeConfig& config) : name_(name), config_(config)
+{
+  compileConditionScripts();
+}
+
+TreeNode::TreeNode(std::string&& name, NodeConfig&& config) : name_(std::move(name)), config_(std::move(config))
+{
+  compileConditionScripts();
+}
+
+void TreeNode::compileConditionScripts()
 {
   for (size_t i = 0; i < config_.pre_conditions.size(); ++i)
   {

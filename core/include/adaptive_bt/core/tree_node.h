@@ -91,9 +91,17 @@ struct NodeConfig
   uint16_t uid = 0;
   /// "Main/Sequence::3/A::5": where the node sits; shown in errors and logs.
   std::string path;
-  /// Where the node was declared, for error messages.
-  std::string file;
+  /// Where the node was declared, for error messages: the file (shared by every node read
+  /// from it; null when the tree was not read from XML) and the line.
+  std::shared_ptr<const std::string> file;
   int line = 0;
+
+  /// The file the node was declared in, or "" when unknown.
+  const std::string& fileName() const
+  {
+    static const std::string none;
+    return file ? *file : none;
+  }
 };
 
 /// Base of every node. The tick and halt rules are those of BehaviorTree.CPP 4.10.
@@ -107,7 +115,10 @@ struct NodeConfig
 class TreeNode
 {
 public:
-  TreeNode(std::string name, NodeConfig config);
+  /// Builders receive the configuration by const reference (NodeBuilder): the first form
+  /// copies it once into the node, the second takes it over.
+  TreeNode(const std::string& name, const NodeConfig& config);
+  TreeNode(std::string&& name, NodeConfig&& config);
   virtual ~TreeNode();
   TreeNode(const TreeNode&) = delete;
   TreeNode& operator=(const TreeNode&) = delete;
@@ -189,6 +200,7 @@ protected:
 private:
   struct ConditionScripts;
   [[noreturn]] void throwSetIdle() const;
+  void compileConditionScripts();
   NodeStatus executeTickWithScripts();
   bool checkPreConditions(NodeStatus& result);
   void checkPostConditions(NodeStatus status);
@@ -315,6 +327,7 @@ public:
   NodeType type() const final { return NodeType::CONTROL; }
 
   void addChild(TreeNode* child) { children_nodes_.push_back(child); }
+  void reserveChildren(size_t count) { children_nodes_.reserve(count); }
   size_t childrenCount() const { return children_nodes_.size(); }
   const std::vector<TreeNode*>& children() const { return children_nodes_; }
   TreeNode* child(size_t i) const { return children_nodes_[i]; }
