@@ -40,7 +40,7 @@ NodeStatus Tree::tickRoot(TickOption option, std::chrono::milliseconds sleep_tim
   {
     if (!timers.empty())
       timers.fireDue();
-    status = root_->executeTick();
+    status = tickRootNode();
     // A node that yielded (or a timer that fired) asked to be ticked again at once. Counted
     // per pass (one pass is one tickOnce()): a tree whose loop never yields for real must
     // not hold the caller, e.g. a safety monitor, inside one tick.
@@ -58,13 +58,24 @@ NodeStatus Tree::tickRoot(TickOption option, std::chrono::milliseconds sleep_tim
       }
       ++reticks;
       context_->wake_up = false;
-      status = root_->executeTick();
+      status = tickRootNode();
     }
     if (isStatusCompleted(status))
       root_->resetStatus();
     if (status == NodeStatus::RUNNING && option == TickOption::WHILE_RUNNING && sleep_time.count() > 0)
       sleep(sleep_time);
   }
+  return status;
+}
+
+NodeStatus Tree::tickRootNode()
+{
+  const NodeStatus status = root_->executeTick();
+  // The loop above runs again while the status is IDLE: a root breaking the tick contract
+  // would hold the caller forever.
+  if (status == NodeStatus::IDLE)
+    throw LogicError("the root node '" + root_->fullPath() + "' (" + root_->registrationName() +
+                     ") returned IDLE; a tick returns RUNNING, SUCCESS, FAILURE or SKIPPED");
   return status;
 }
 

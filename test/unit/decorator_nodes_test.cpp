@@ -291,3 +291,40 @@ TEST(WakeUpBudget, DefaultSinkWritesTheWarningToStderr)
       << err;
   EXPECT_EQ(err.back(), '\n');
 }
+
+namespace
+{
+/// Breaks the tick contract the way a faulty plugin could: its executeTick() returns IDLE.
+class IdleReturningAction : public SyncActionNode
+{
+public:
+  using SyncActionNode::SyncActionNode;
+  NodeStatus executeTick() override { return NodeStatus::IDLE; }
+
+protected:
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+}  // namespace
+
+TEST(RootTick, ARootReturningIdleIsAnErrorNotAnEndlessLoop)
+{
+  // tickRoot() ticks the root again while the status is IDLE (BT.CPP does the same), so a root
+  // that returns IDLE would hold every tick function forever.
+  TraceRunner r;
+  r.factory.registerNodeType<IdleReturningAction>("IdleReturning");
+  r.load(wrapMain(R"(<IdleReturning name="broken"/>)"));
+  for (const std::string steps : { "t", "T" })
+  {
+    try
+    {
+      r.run(steps);
+      ADD_FAILURE() << "no error for " << steps;
+    }
+    catch (const LogicError& ex)
+    {
+      EXPECT_STREQ(ex.what(),
+                   "the root node 'Main/broken' (IdleReturning) returned IDLE; a tick returns RUNNING, SUCCESS, "
+                   "FAILURE or SKIPPED");
+    }
+  }
+}

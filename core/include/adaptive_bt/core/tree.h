@@ -104,6 +104,7 @@ private:
     WHILE_RUNNING
   };
   NodeStatus tickRoot(TickOption option, std::chrono::milliseconds sleep_time);
+  NodeStatus tickRootNode();
   void reportSpentWakeUpBudget() const;
 
   // Destroyed last: shared libraries whose code the nodes run (plugins).
