@@ -96,7 +96,8 @@ struct Unary : Expr
         case NEGATE:
           return Any(-rv);
         case COMPLEMENT:
-          if (rv > double(std::numeric_limits<int64_t>::max()) || rv < double(std::numeric_limits<int64_t>::min()))
+          // Written so that NaN fails too; 2^63 is INT64_MAX rounded to double, and is out.
+          if (!(rv >= -9223372036854775808.0 && rv < 9223372036854775808.0))
             throw RuntimeError("number out of range for the bitwise operator [~]");
           return Any(double(~static_cast<int64_t>(rv)));
         case LOGICAL_NOT:

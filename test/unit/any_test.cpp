@@ -38,3 +38,15 @@ TEST(Any, CopyIntoKeepsTheDestinationType)
   Any s("a");
   EXPECT_THROW(Any(1).copyInto(s), RuntimeError);
 }
+
+// 2^63 (INT64_MAX rounded to double) and 2^64 are out of range of int64 and uint64, though a
+// "> max" test against the rounded maximum lets them through.
+TEST(Any, DoublesJustBeyondTheIntegerRangeAreOutOfRange)
+{
+  EXPECT_THROW(Any(9223372036854775808.0).cast<int64_t>(), RuntimeError);
+  EXPECT_THROW(Any(18446744073709551616.0).cast<uint64_t>(), RuntimeError);
+  EXPECT_EQ(Any(-9223372036854775808.0).cast<int64_t>(), std::numeric_limits<int64_t>::min());
+  EXPECT_EQ(Any(9223372036854774784.0).cast<int64_t>(), int64_t(9223372036854774784));
+  EXPECT_THROW(Any(2147483648.0).cast<int32_t>(), RuntimeError);
+  EXPECT_EQ(Any(2147483647.0).cast<int32_t>(), 2147483647);
+}

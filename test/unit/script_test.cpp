@@ -110,3 +110,17 @@ TEST(Script, SyntaxErrorsGiveTheColumn)
   EXPECT_NE(err(std::string(500, '(') + "1" + std::string(500, ')')).find("nested too deeply"), std::string::npos);
   EXPECT_NE(err(std::string(500, '-') + "1").find("nested too deeply"), std::string::npos);
 }
+
+// Found by fuzz_script_parser (UBSan: "-nan is outside the range of representable values of
+// type 'long'"): ~ converted its operand to int64 without rejecting NaN, nor 2^63, which
+// passes a "> INT64_MAX" test once INT64_MAX is rounded to double.
+TEST(Script, ComplementOfANumberWithoutAnInt64ValueIsAnError)
+{
+  Env e;
+  const std::string expected = "number out of range for the bitwise operator [~]";
+  EXPECT_NE(e.error("~(0/0)").find(expected), std::string::npos) << e.error("~(0/0)");
+  EXPECT_NE(e.error("~9223372036854775807").find(expected), std::string::npos) << e.error("~9223372036854775807");
+  EXPECT_NE(e.error("~(1/0)").find(expected), std::string::npos);
+  EXPECT_EQ(e.eval("~(0 - 9223372036854775807 - 1)").cast<double>(), 9223372036854775807.0);
+  EXPECT_EQ(e.eval("~5").cast<double>(), -6.0);
+}

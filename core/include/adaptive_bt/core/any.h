@@ -145,8 +145,10 @@ To convertNumberChecked(From from)
     {
       if (!std::isfinite(from) || std::trunc(from) != from)
         throwCastError(typeid(From), typeid(To), "the value " + formatDouble(double(from)) + " is not an integer");
-      if (from < static_cast<From>(std::numeric_limits<To>::lowest()) ||
-          from > static_cast<From>(std::numeric_limits<To>::max()))
+      // The bound is 2^digits, exact in floating point; max() rounded to From may be 2^digits
+      // itself (int64, uint64), which a "> max" test would let through.
+      const From upper = std::ldexp(From(1), std::numeric_limits<To>::digits);
+      if (from < static_cast<From>(std::numeric_limits<To>::lowest()) || from >= upper)
         throwCastError(typeid(From), typeid(To), "the value is out of range");
       return static_cast<To>(from);
     }
