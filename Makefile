@@ -88,12 +88,14 @@ bench: build
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
 
-# libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
-# build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.
+# libFuzzer on the XML loader, the script parser and adaptive tasks, FUZZ_SECONDS each.
+# Undefined behaviour stops the run like a crash (-fno-sanitize-recover), so it leaves an
+# input behind. Crashes land in build-fuzz/artifacts; copy each into
+# test/fuzz/<target>_corpus/ so `make test` replays it.
 fuzz: $(SETUP_STAMP)
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DADAPTIVE_BT_ROS_FREE_ONLY=ON -DADAPTIVE_BT_FUZZ=ON \
 	  -DADAPTIVE_BT_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_xml_loader fuzz_script_parser fuzz_adaptive_task
 	@mkdir -p $(FUZZ_DIR)/artifacts $(FUZZ_DIR)/corpus/xml $(FUZZ_DIR)/corpus/script $(FUZZ_DIR)/corpus/adaptive
 	$(FUZZ_DIR)/fuzz/fuzz_xml_loader -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
