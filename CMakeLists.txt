@@ -89,6 +89,33 @@ add_library(adaptive_bt_sim
 target_include_directories(adaptive_bt_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(adaptive_bt_sim PUBLIC Eigen3::Eigen PRIVATE ${YAML_CPP_LIBRARIES})
 
+#------------------------------------------------------------------------------- perception
+# Tag detection and handle angles, and the synthetic wrist camera beside the simulator: both
+# ROS-free, apriltag and OpenCV private to them. Debian's narrow OpenCV packages
+# (libopencv-core-dev, libopencv-imgproc-dev) ship no CMake config, so they are found here.
+find_package(apriltag REQUIRED)
+find_path(ABT_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+find_library(ABT_OPENCV_CORE_LIBRARY opencv_core)
+find_library(ABT_OPENCV_IMGPROC_LIBRARY opencv_imgproc)
+if(NOT ABT_OPENCV_INCLUDE_DIR OR NOT ABT_OPENCV_CORE_LIBRARY OR NOT ABT_OPENCV_IMGPROC_LIBRARY)
+  message(FATAL_ERROR "OpenCV core and imgproc are needed: make setup installs libopencv-core-dev and libopencv-imgproc-dev")
+endif()
+add_library(abt_opencv INTERFACE)
+target_include_directories(abt_opencv SYSTEM INTERFACE ${ABT_OPENCV_INCLUDE_DIR})
+target_link_libraries(abt_opencv INTERFACE ${ABT_OPENCV_CORE_LIBRARY} ${ABT_OPENCV_IMGPROC_LIBRARY})
+
+add_library(adaptive_bt_perception
+  perception/src/april_tag_detector.cpp
+  perception/src/camera_intrinsics.cpp
+  perception/src/device_perceiver.cpp
+  perception/src/handle_angle_estimator.cpp)
+target_include_directories(adaptive_bt_perception PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/perception/include>)
+target_link_libraries(adaptive_bt_perception PUBLIC adaptive_bt_api PRIVATE apriltag::apriltag abt_opencv)
+
+add_library(adaptive_bt_sim_camera sim/camera/src/camera_scene.cpp sim/camera/src/wrist_camera_renderer.cpp)
+target_include_directories(adaptive_bt_sim_camera PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/camera/include>)
+target_link_libraries(adaptive_bt_sim_camera PUBLIC adaptive_bt_sim adaptive_bt_perception PRIVATE apriltag::apriltag abt_opencv)
+
 #-------------------------------------------------------------------- plugin API and runtime
 # The plugin API: header-only, on the engine and the experience store's interface only.
 add_library(adaptive_bt_api INTERFACE)
@@ -177,11 +204,12 @@ add_library(adaptive_bt_lockstep
   sim/lockstep/src/motion_state.cpp
   sim/lockstep/src/sim_arm_motion.cpp
   sim/lockstep/src/sim_clock.cpp
+  sim/lockstep/src/sim_device_perception.cpp
   sim/lockstep/src/sim_device_state_source.cpp
   sim/lockstep/src/sim_gripper.cpp
   sim/lockstep/src/sim_joint_state_source.cpp)
 target_include_directories(adaptive_bt_lockstep PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep/include>)
-target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim)
+target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim adaptive_bt_sim_camera adaptive_bt_perception)
 
 #------------------------------------------------------------------------------- ROS layers
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
@@ -216,10 +244,14 @@ target_compile_definitions(sim_demo PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOUR
 add_executable(experience tools/experience.cpp)
 target_link_libraries(experience adaptive_bt_experience SQLite::SQLite3)
 
+add_executable(perception_eval tools/perception_eval.cpp)
+target_link_libraries(perception_eval adaptive_bt_sim_camera adaptive_bt_perception)
+target_compile_definitions(perception_eval PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 # build/bin/<tool>: runnable without sourcing anything. The wrapper puts this package's
 # source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
 # (plugin libraries), ahead of whatever the caller already has.
-set(ABT_TOOLS bt_run experience sim_demo)
+set(ABT_TOOLS bt_run experience sim_demo perception_eval)
 foreach(tool ${ABT_TOOLS})
   set(ABT_TOOL_NAME ${tool})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_wrapper.sh.in ${CMAKE_BINARY_DIR}/bin/${tool} @ONLY
@@ -294,6 +326,14 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 
+  # Perception on images of the synthetic wrist camera, and behind DevicePerception in lockstep.
+  abt_add_unit_test(perception_test test/unit/perception_test.cpp)
+  target_link_libraries(perception_test adaptive_bt_sim_camera adaptive_bt_perception)
+  abt_add_unit_test(handle_angle_test test/unit/handle_angle_test.cpp)
+  target_link_libraries(handle_angle_test adaptive_bt_sim_camera adaptive_bt_perception)
+  abt_add_unit_test(lockstep_perception_test test/unit/lockstep_perception_test.cpp)
+  target_link_libraries(lockstep_perception_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+
   # bt_run against its command-line contract (runs the built tool through its wrapper).
   add_test(NAME bt_run_cli_test
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_cli_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
@@ -302,6 +342,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The include rules of docs/architecture.md.
   add_test(NAME layering_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/layering_test.sh
                                       ${CMAKE_CURRENT_SOURCE_DIR})
+
+  # perception_eval's accuracy targets on a shortened run (docs/perception.md).
+  add_test(NAME perception_eval_test
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/perception_eval_test.sh ${CMAKE_BINARY_DIR}/bin/perception_eval)
 
   add_test(NAME adaptive_cli_test
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/adaptive_cli_test.sh ${CMAKE_BINARY_DIR}/bin
@@ -389,6 +433,10 @@ if(ADAPTIVE_BT_BENCH)
     add_executable(bench_adaptive bench/bench_adaptive.cpp)
     target_link_libraries(bench_adaptive adaptive_bt_runtime adaptive_bt_shipped_registry benchmark::benchmark)
     set_target_properties(bench_adaptive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    add_executable(bench_perception bench/bench_perception.cpp)
+    target_link_libraries(bench_perception adaptive_bt_sim_camera adaptive_bt_perception benchmark::benchmark)
+    target_compile_definitions(bench_perception PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    set_target_properties(bench_perception PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   endif()
 endif()
 
@@ -412,11 +460,11 @@ endif()
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # Plugin libraries go where plugin_description.xml's "lib/lib<name>" finds them.
   install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime adaptive_bt_plugin_loader adaptive_bt_sim
-    adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
+    adaptive_bt_perception adaptive_bt_sim_camera adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-  install(TARGETS bt_run experience sim_demo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS bt_run experience sim_demo perception_eval RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # The plugin API and what it stands on; shipped plugins' headers stay private to their libraries.
   install(DIRECTORY core/include/ plugins/include/ plugins/loader/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

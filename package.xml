@@ -32,6 +32,10 @@
   <depend>sqlite3</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <!-- Perception (ROS-free libraries): the Makefile installs Debian's libapriltag-dev and only the
+       core and imgproc parts of OpenCV (libopencv-core-dev, libopencv-imgproc-dev). -->
+  <depend>apriltag</depend>
+  <depend>libopencv-dev</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -10,3 +10,5 @@ tau_tight_nm: 10.0
 k_unseat: 1.2
 damping_nm_s: 0.02
 wall_stiffness_nm_rad: 800
+handle_width_m: 0.016       # rim and spoke width seen from the front (an estimate; the rim is 19 mm thick)
+spokes: 3                   # an estimate: the authors' mesh was not inspected

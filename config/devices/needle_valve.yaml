@@ -12,3 +12,4 @@ k_unseat: 1.2
 damping_nm_s: 0.01
 wall_stiffness_nm_rad: 500
 stiffness_scale: 1
+handle_width_m: 0.0126      # the T-bar's diameter (the authors' model, SIM_PARAMS.md §2.1)

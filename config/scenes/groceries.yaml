@@ -11,8 +11,9 @@ items:
   - {file: ../devices/orange.yaml, position: [0.62, -0.05, 0.62]}
   - {file: ../devices/toy_banana.yaml, position: [0.62, -0.15, 0.62]}
 tags:
-  - {id: 10, size_m: 0.03, position: [0.62, 0.15, 0.58], attached_to: plastic_bottle}
-  - {id: 11, size_m: 0.03, position: [0.62, 0.05, 0.58], attached_to: juice_box}
-  - {id: 12, size_m: 0.03, position: [0.62, -0.05, 0.58], attached_to: orange}
-  - {id: 13, size_m: 0.03, position: [0.62, -0.15, 0.58], attached_to: toy_banana}
+  # On the table under each item, facing up (z into the table).
+  - {id: 10, size_m: 0.03, position: [0.62, 0.15, 0.58], rpy: [3.1416, 0, 0], attached_to: plastic_bottle}
+  - {id: 11, size_m: 0.03, position: [0.62, 0.05, 0.58], rpy: [3.1416, 0, 0], attached_to: juice_box}
+  - {id: 12, size_m: 0.03, position: [0.62, -0.05, 0.58], rpy: [3.1416, 0, 0], attached_to: orange}
+  - {id: 13, size_m: 0.03, position: [0.62, -0.15, 0.58], rpy: [3.1416, 0, 0], attached_to: toy_banana}
 basket: {position: [0.45, -0.4, 0.55], size_m: [0.3, 0.2, 0.12]}

@@ -16,5 +16,7 @@ valves:
     rotation_from_closed_rad: 6.0
     rotation_known: false
 tags:
-  # Marks the valve's unrotated handle pose for perception; on the wall beside the hub.
-  - {id: 3, size_m: 0.04, position: [0.85, 0.07, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}
+  # Marks the valve for perception: on the wall beside it (the T-bar stands 71 mm off the wall,
+  # SIM_PARAMS §2.1), facing the robot (its z into the wall: rpy -90°, 0, -90°); its x axis
+  # (the robot's right) is the handle's direction at angle 0.
+  - {id: 3, size_m: 0.04, position: [0.92, 0.07, 0.95], rpy: [-1.5708, 0, -1.5708], attached_to: needle_valve}

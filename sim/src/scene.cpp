@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -108,6 +109,10 @@ ValveParams readValve(Reader& r, ValveParams p)
   if (p.handle != "T_bar" && p.handle != "handwheel")
     throw std::runtime_error(r.where() + ": 'handle' must be T_bar or handwheel");
   p.handle_radius_m = r.positive("handle_radius_m", p.handle_radius_m);
+  p.handle_width_m = r.positive("handle_width_m", p.handle_width_m);
+  p.spokes = r.get<int>("spokes", p.spokes);
+  if (p.spokes < 1 || p.spokes > 12)
+    throw std::runtime_error(r.where() + ": 'spokes' must be 1 to 12");
   p.turns = r.positive("turns", p.turns);
   p.tau_run_nm = r.get<double>("tau_run_nm", p.tau_run_nm);
   p.k_break = r.get<double>("k_break", p.k_break);
@@ -143,6 +148,48 @@ GroceryParams readGrocery(Reader& r, GroceryParams p)
   p.width_m = r.positive("width_m", p.width_m);
   p.grip_force_limit_n = r.positive("grip_force_limit_n", p.grip_force_limit_n);
   p.friction_coefficient = r.positive("friction_coefficient", p.friction_coefficient);
+  return p;
+}
+
+/// A [min, max] range of a camera parameter.
+std::array<double, 2> range(Reader& r, const std::string& key, const std::array<double, 2>& fallback)
+{
+  const auto v = r.get<std::vector<double>>(key, { fallback[0], fallback[1] });
+  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || v[0] > v[1])
+    throw std::runtime_error(r.where() + ": '" + key + "' must be [min, max] with min <= max");
+  return { v[0], v[1] };
+}
+
+WristCameraParams readCamera(YAML::Node node, const std::string& where)
+{
+  Reader r(std::move(node), where);
+  WristCameraParams p;
+  p.parent = r.get<std::string>("parent", p.parent);
+  if (p.parent.size() != 6 || p.parent.compare(0, 5, "link0") != 0 || p.parent[5] < '0' || p.parent[5] > '6')
+    throw std::runtime_error(where + ": 'parent' must be one of link00 ... link06, got '" + p.parent + "'");
+  p.xyz_m = r.vec3("xyz", p.xyz_m);
+  p.rpy_rad = r.vec3("rpy", p.rpy_rad);
+  p.width_px = r.get<int>("width", p.width_px);
+  p.height_px = r.get<int>("height", p.height_px);
+  if (p.width_px < 16 || p.height_px < 16 || p.width_px > 8192 || p.height_px > 8192)
+    throw std::runtime_error(where + ": 'width' and 'height' must be 16 to 8192 pixels");
+  p.h_fov_rad = r.positive("h_fov_deg", p.h_fov_rad * 180.0 / M_PI) * M_PI / 180.0;
+  p.v_fov_rad = r.positive("v_fov_deg", p.v_fov_rad * 180.0 / M_PI) * M_PI / 180.0;
+  if (p.h_fov_rad >= M_PI || p.v_fov_rad >= M_PI)
+    throw std::runtime_error(where + ": 'h_fov_deg' and 'v_fov_deg' must be below 180");
+  p.rate_hz = r.positive("rate_hz", p.rate_hz);
+  p.processing_s = r.get<double>("processing_s", p.processing_s);
+  if (!(p.processing_s >= 0.0))
+    throw std::runtime_error(where + ": 'processing_s' must not be negative");
+  p.min_range_m = r.positive("min_range_m", p.min_range_m);
+  p.noise_sigma_grey = range(r, "noise_sigma_grey", p.noise_sigma_grey);
+  p.blur_sigma_px = range(r, "blur_sigma_px", p.blur_sigma_px);
+  p.gain = range(r, "gain", p.gain);
+  p.offset_grey = range(r, "offset_grey", p.offset_grey);
+  p.gradient = range(r, "gradient", p.gradient);
+  if (p.noise_sigma_grey[0] < 0.0 || p.blur_sigma_px[0] < 0.0 || !(p.gain[0] > 0.0) || p.gradient[0] < 0.0)
+    throw std::runtime_error(where + ": noise, blur and gradient must not be negative, the gain must be positive");
+  r.checkAllKnown();
   return p;
 }
 
@@ -223,6 +270,7 @@ SceneConfig loadScene(const std::string& path)
     c.sensors.grasp_offset_m = s.get<double>("grasp_offset_m", c.sensors.grasp_offset_m);
     s.checkAllKnown();
   }
+  c.camera = readCamera(root.child("camera"), path + ": camera");
   auto list = [&](const std::string& key)
   {
     YAML::Node n = root.child(key);

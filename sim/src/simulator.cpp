@@ -37,13 +37,15 @@ Fault::Type faultTypeFromString(const std::string& t)
     return Fault::Type::NAN_READING;
   if (t == "perception_dropout")
     return Fault::Type::PERCEPTION_DROPOUT;
+  if (t == "wrong_detection")
+    return Fault::Type::WRONG_DETECTION;
   if (t == "planner_failure")
     return Fault::Type::PLANNER_FAILURE;
   if (t == "base_push")
     return Fault::Type::BASE_PUSH;
   throw std::invalid_argument("unknown fault type '" + t +
                               "'; expected effort_spike, stale_joint_state, missing_joint_state, nan_reading, "
-                              "perception_dropout, planner_failure or base_push");
+                              "perception_dropout, wrong_detection, planner_failure or base_push");
 }
 
 Simulator::Simulator(SceneConfig config)

@@ -18,15 +18,40 @@ forbid() {
 }
 
 ROS='ros/|pluginlib/|nodelet/|actionlib/|tf2|sensor_msgs/|std_msgs/|geometry_msgs/|rosgraph_msgs/|adaptive_bt/[A-Z][A-Za-z]*(Action|Goal|Result|Feedback)?\.h'
+HEAVY='opencv2/|apriltag/'
 SHIPPED='adaptive_bt/(selectors|estimators|conditions|strategies)/|adaptive_bt/test_leaves_library\.h|adaptive_bt/shipped_plugins\.h'
 
 forbid "core is ROS-free and stands alone" "$ROS|adaptive_bt/(sim|lockstep|runtime|selectors|estimators|conditions|strategies)/|adaptive_bt/(adaptive_runtime|strategy|condition|plugin_base|plugin_catalog|robot_resources)\.h" core
-forbid "the simulator is ROS-free and knows nothing of the plugin API" "$ROS|adaptive_bt/(core|experience|lockstep|runtime)/|adaptive_bt/[a-z_]+\.h" sim/include sim/src
-forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/include
-forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/src/runtime
+forbid "the simulator is ROS-free and knows nothing of the plugin API" "$ROS|adaptive_bt/(core|experience|lockstep|runtime|perception|sim_camera)/|adaptive_bt/[a-z_]+\.h" sim/include sim/src
+forbid "the simulator itself has no OpenCV or apriltag (the camera library beside it does)" "$HEAVY" sim/include sim/src
+forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/include
+forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/src/runtime
 forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
 forbid "the lockstep host names no shipped plugin and no ROS" "$ROS|$SHIPPED" sim/lockstep
 forbid "the loader stands on the API" "$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/loader
+forbid "perception is ROS-free and knows no simulator, runtime or plugin" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|runtime|core|experience)/" perception
+forbid "the wrist camera is ROS-free, below the lockstep host and the runtime" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime|core|experience)/" sim/camera
+
+# only_api_header NAME DIRS: of the plugin API's top-level headers, files under DIRS include
+# perception.h alone (the robot interface's types), no base class or registry.
+only_api_header() {
+  local name=$1
+  shift
+  local hits
+  hits=$(cd "$SRC" && grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]adaptive_bt/[a-z_]+\.h" "$@" --include='*.h' --include='*.cpp' 2>/dev/null | grep -v 'adaptive_bt/perception\.h')
+  if [ -n "$hits" ]; then
+    echo "FAIL $name:"; echo "$hits" | head -10
+    failures=$((failures+1))
+  fi
+}
+only_api_header "perception and the camera use only the API's perception types" perception sim/camera
+
+# OpenCV and apriltag stay inside .cpp files (compile time, and no user inherits them).
+heavy_in_headers=$(cd "$SRC" && grep -rlnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($HEAVY)" --include='*.h' core plugins conditions strategies sim perception nodelets tools 2>/dev/null)
+if [ -n "$heavy_in_headers" ]; then
+  echo "FAIL OpenCV and apriltag are included only by .cpp files:"; echo "$heavy_in_headers" | head -10
+  failures=$((failures+1))
+fi
 
 echo "layering_test: $failures rule(s) broken"
 [ "$failures" = 0 ]

@@ -4,6 +4,7 @@
 
 #include "adaptive_bt/lockstep/sim_arm_motion.h"
 #include "adaptive_bt/lockstep/sim_clock.h"
+#include "adaptive_bt/lockstep/sim_device_perception.h"
 #include "adaptive_bt/lockstep/sim_device_state_source.h"
 #include "adaptive_bt/lockstep/sim_gripper.h"
 #include "adaptive_bt/lockstep/sim_joint_state_source.h"
@@ -29,6 +30,8 @@ LockstepHost::LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginC
   resources_->add<ArmMotion>(std::make_shared<SimArmMotion>(sim_));
   resources_->add<GripperControl>(std::make_shared<SimGripper>(sim_));
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
+  perception_ = std::make_shared<SimDevicePerception>(sim_);
+  resources_->add<DevicePerception>(perception_);
 
   runtime_ = std::make_unique<AdaptiveRuntime>(resources_, std::move(catalog), std::move(options.store));
   runtime_->setOptions(options.runtime);
@@ -47,6 +50,7 @@ Tree LockstepHost::loadTree(const std::string& path)
 NodeStatus LockstepHost::step(Tree& tree)
 {
   sim_->step();
+  perception_->update();
   return tree.tickOnce();
 }
 

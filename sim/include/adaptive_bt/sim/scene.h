@@ -17,6 +17,7 @@ namespace adaptive_bt::sim
 ///   base: {pose: [x, y, z, yaw], params_file: ../robot/base.yaml}
 ///   arm: {q_initial: [0, 1.5, -1.0, -0.54, 0, 0]}
 ///   sensors: {effort_noise_nm: 0.02, position_noise_rad: 0.0001, grasp_offset_m: 0.002}
+///   camera: {parent: link06, xyz: [0.175, 0, 0.05], width: 848, height: 480, h_fov_deg: 87}   (WristCameraParams)
 ///   valves:
 ///     - {file: ../devices/needle_valve.yaml, hub: [0.7, 0, 0.45], axis: [1, 0, 0],
 ///        rotation_from_closed_rad: 6.0, rotation_known: false, stiffness_scale: 1}
@@ -30,6 +31,7 @@ namespace adaptive_bt::sim
 ///   faults:
 ///     - {type: effort_spike, start_s: 3.0, duration_s: 0.05, joint: 5, magnitude_nm: 40}
 ///     - {type: base_push, start_s: 5.0, duration_s: 0.5, wrench: [30, 0, 0, 0, 0, 0]}
+///     - {type: wrong_detection, start_s: 1.0, duration_s: 2.0}
 /// \endcode
 SceneConfig loadScene(const std::string& path);
 ValveParams loadValveParams(const std::string& path);

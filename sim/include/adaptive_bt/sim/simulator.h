@@ -14,6 +14,7 @@
 #include "adaptive_bt/sim/grocery_item.h"
 #include "adaptive_bt/sim/trajectory_executor.h"
 #include "adaptive_bt/sim/valve.h"
+#include "adaptive_bt/sim/wrist_camera_params.h"
 
 namespace adaptive_bt::sim
 {
@@ -27,6 +28,7 @@ struct Fault
     MISSING_JOINT_STATE,  ///< no reading is published
     NAN_READING,          ///< effort and position of `joint` (-1: all) read NaN
     PERCEPTION_DROPOUT,   ///< perception sees nothing
+    WRONG_DETECTION,      ///< perception reports a tag with a wrong pose or id
     PLANNER_FAILURE,      ///< planning fails
     BASE_PUSH,            ///< `wrench` pushes the base
   };
@@ -113,6 +115,7 @@ struct SceneConfig
   std::vector<AprilTagSpec> tags;
   BasketSpec basket;
   SensorParams sensors;
+  WristCameraParams camera;
   std::vector<Fault> faults;
   double dt_s = 0.002;                      ///< the control period (the Z1's 500 Hz)
   double servo_gain_per_s = 40.0;           ///< position-error gain of the joint servo
@@ -210,6 +213,7 @@ public:
   // Faults and events ----------------------------------------------------------------------
   void injectFault(const Fault& fault);
   bool perceptionDropout() const { return faultActive(Fault::Type::PERCEPTION_DROPOUT); }
+  bool wrongDetection() const { return faultActive(Fault::Type::WRONG_DETECTION); }
   bool plannerFailure() const { return faultActive(Fault::Type::PLANNER_FAILURE); }
   int damageEvents() const { return damage_events_; }
   const std::vector<SimEvent>& events() const { return events_; }

@@ -9,6 +9,8 @@ namespace adaptive_bt::sim
 ///   name: needle_valve_NLS012
 ///   handle: T_bar | handwheel
 ///   handle_radius_m: 0.0275     lever of a grasp at the handle's end (T-bar half length, wheel radius)
+///   handle_width_m: 0.0126      what the camera sees of it: the T-bar's diameter, a wheel's rim and spokes
+///   spokes: 3                   a wheel's spokes (a T-bar: unused)
 ///   turns: 5                    fully open to closed
 ///   tau_run_nm: 0.15            running (packing) torque
 ///   k_break: 1.5                stiction: breakaway from rest = k_break * tau_run
@@ -24,6 +26,8 @@ struct ValveParams
   std::string name = "valve";
   std::string handle = "T_bar";
   double handle_radius_m = 0.0275;
+  double handle_width_m = 0.0126;
+  int spokes = 3;
   double turns = 5.0;
   double tau_run_nm = 0.15;
   double k_break = 1.5;

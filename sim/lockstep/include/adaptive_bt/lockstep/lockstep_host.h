@@ -13,6 +13,8 @@
 
 namespace adaptive_bt::lockstep
 {
+class SimDevicePerception;
+
 struct LockstepHostOptions
 {
   /// The device DeviceStateSource reports: "" picks the scene's first valve, else its first
@@ -26,7 +28,8 @@ struct LockstepHostOptions
 
 /// The simulator behind the robot interfaces, in one process and in lockstep (ARCHITECTURE §5):
 /// it builds the simulator from a scene, the lockstep resources (SimJointStateSource,
-/// SimDeviceStateSource, SimArmMotion, SimGripper, an EffortSnapshots board), an adaptive
+/// SimDeviceStateSource, SimArmMotion, SimGripper, SimDevicePerception, an EffortSnapshots
+/// board), an adaptive
 /// runtime over them, and a factory whose trees run on simulated time (SimClock). Each step()
 /// advances the simulator by one control period (2 ms for the Z1) and gives the tree one root
 /// tick (tickOnce()), so a run is deterministic for a scene and seed and needs no ROS master.
@@ -38,8 +41,7 @@ struct LockstepHostOptions
 class LockstepHost
 {
 public:
-  LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginCatalog> catalog,
-               LockstepHostOptions options = {});
+  LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginCatalog> catalog, LockstepHostOptions options = {});
   ~LockstepHost();
   LockstepHost(const LockstepHost&) = delete;
   LockstepHost& operator=(const LockstepHost&) = delete;
@@ -52,11 +54,14 @@ public:
   NodeFactory& factory() { return *factory_; }
   /// The device DeviceStateSource reports ("" when none).
   const std::string& device() const { return device_; }
+  /// The DevicePerception resource (the wrist camera and the detectors).
+  SimDevicePerception& perception() { return *perception_; }
 
   /// Loads a tree file with the runtime installed; throws LoadError as NodeFactory does.
   Tree loadTree(const std::string& path);
 
-  /// One control period: the simulator steps, then the tree gets one root tick (tickOnce()).
+  /// One control period: the simulator steps, perception takes a requested image when its
+  /// frame has come, then the tree gets one root tick (tickOnce()).
   NodeStatus step(Tree& tree);
 
   struct RunResult
@@ -77,6 +82,7 @@ public:
 private:
   std::shared_ptr<sim::Simulator> sim_;
   std::shared_ptr<ResourceRegistry> resources_;
+  std::shared_ptr<SimDevicePerception> perception_;
   std::string device_;
   std::unique_ptr<AdaptiveRuntime> runtime_;
   std::unique_ptr<NodeFactory> factory_;
