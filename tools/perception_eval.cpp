@@ -1,13 +1,14 @@
 // perception_eval: accuracy of tag detection and handle angles over random views of the
 // shipped valves, drawn with the synthetic wrist camera.
 //
-//   perception_eval [--n N] [--seed S] [--verbose]
+//   perception_eval [--n N] [--seed S] [--verbose] [--save-view K FILE.pgm]
 //
 // Each view picks a valve (the needle valve's T-bar and the globe valve's wheel in turn, from
 // config/scenes/), a handle angle, and a camera 0.3–0.5 m ("near", half the views) or
-// 0.5–0.7 m ("far") from the hub, up to 40° off the valve's axis, rolled at random, aimed at a
-// point up to 0.12 m off the hub (so tags leave the image now and then). Then it renders the
-// image (noise, blur and lighting from the seed) and runs the DevicePerceiver on it.
+// 0.5–0.7 m ("far") from the valve's tag, up to 40° off the valve's axis, rolled at random,
+// aimed at a point up to 0.12 m off the middle of tag and hub (so tags leave the image now and
+// then). Then it renders the image (noise, blur and lighting from the seed) and runs the
+// DevicePerceiver on it.
 //
 // Prints one figure per line:
 //   tag_pos_err_mm_p95_near X   95th percentile of |t_est − t_true| over tags detected near
@@ -15,7 +16,8 @@
 //   handle_angle_err_deg_p95 Y  over views whose handle ring is wholly in view; a handle in
 //                               view but not measured counts as the worst error (symmetry / 2)
 //   detection_rate Z            tags detected / tags wholly in view and facing the camera
-// --verbose adds counts on stderr. Exit status 0, or 2 for bad arguments.
+// --verbose adds counts and every poor view on stderr; --save-view writes view K's image (a
+// binary PGM) to look at. Exit status 0, or 2 for bad arguments or an unwritable file.
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,7 @@ using namespace adaptive_bt;
 namespace
 {
 const char* const kUsage =
-    "usage: perception_eval [--n N] [--seed S] [--verbose]\n"
+    "usage: perception_eval [--n N] [--seed S] [--verbose] [--save-view K FILE.pgm]\n"
     "Renders N random views of the shipped valves (default 200, seed 1) and prints the tag\n"
     "position error (95th percentile, near and far), the handle angle error and the detection rate.\n";
 
@@ -72,18 +74,43 @@ Bench makeBench(const std::string& file, uint64_t seed)
   return b;
 }
 
-/// The tag wholly in the image (its white margin too) and facing the camera.
-bool tagInView(const sim::AprilTagSpec& tag, const Eigen::Isometry3d& camera_T_world,
+/// Whether the line of sight from the camera to `point_world` crosses the device's handle
+/// (the whole disc it sweeps, so this errs on the side of "hidden") or its body.
+bool hiddenByDevice(const sim::SceneDevice& d, const Eigen::Vector3d& camera_world, const Eigen::Vector3d& point_world)
+{
+  const Eigen::Isometry3d device_T_world = d.world_T_device.inverse();
+  const Eigen::Vector3d a = device_T_world * camera_world, b = device_T_world * point_world;
+  auto crossing = [&](double plane_z, Eigen::Vector2d& at)
+  {
+    if ((a.z() - plane_z) * (b.z() - plane_z) >= 0.0)
+      return false;
+    const double s = (plane_z - a.z()) / (b.z() - a.z());
+    at = (a + s * (b - a)).head<2>();
+    return true;
+  };
+  Eigen::Vector2d at;
+  if (crossing(0.0, at) && at.norm() <= d.handle.radius_m)
+    return true;
+  return crossing(-d.body_depth_m, at) && std::abs(at.x()) <= d.body_half_m.x() &&
+         std::abs(at.y()) <= d.body_half_m.y();
+}
+
+/// The tag wholly in the image (its white margin too), facing the camera and not hidden
+/// behind the device.
+bool tagInView(const sim::AprilTagSpec& tag, const sim::SceneDevice& d, const Eigen::Isometry3d& world_T_camera,
                const perception::CameraIntrinsics& k)
 {
-  const Eigen::Isometry3d camera_T_tag = camera_T_world * tag.pose_world;
+  const Eigen::Isometry3d camera_T_tag = world_T_camera.inverse() * tag.pose_world;
   if (camera_T_tag.linear().col(2).dot(camera_T_tag.translation()) <= 0.0)
     return false;
   const double half = 0.5 * tag.size_m * 10.0 / 8.0;
-  for (int c = 0; c < 4; ++c)
+  for (int c = 0; c < 5; ++c)
   {
-    const Eigen::Vector3d p = camera_T_tag * Eigen::Vector3d((c & 1 ? 1 : -1) * half, (c & 2 ? 1 : -1) * half, 0.0);
-    if (p.z() <= 0.0 || !k.contains(k.project(p), 1.0))
+    const Eigen::Vector3d local =
+        c == 4 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((c & 1 ? 1 : -1) * half, (c & 2 ? 1 : -1) * half, 0.0);
+    const Eigen::Vector3d p = camera_T_tag * local;
+    if (p.z() <= 0.0 || !k.contains(k.project(p), 1.0) ||
+        hiddenByDevice(d, world_T_camera.translation(), tag.pose_world * local))
       return false;
   }
   return true;
@@ -111,6 +138,8 @@ int main(int argc, char** argv)
   int n = 200;
   uint64_t seed = 1;
   bool verbose = false;
+  int save_view = -1;
+  std::string save_path;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -131,6 +160,11 @@ int main(int argc, char** argv)
         seed = std::stoull(value("--seed"));
       else if (arg == "--verbose")
         verbose = true;
+      else if (arg == "--save-view")
+      {
+        save_view = std::stoi(value("--save-view"));
+        save_path = value("--save-view");
+      }
       else if (arg == "--help" || arg == "-h")
       {
         std::cout << kUsage;
@@ -186,20 +220,36 @@ int main(int argc, char** argv)
     const Eigen::Vector3d dir =
         std::cos(off_axis) * axes.col(2) +
         std::sin(off_axis) * (std::cos(azimuth) * axes.col(0) + std::sin(azimuth) * axes.col(1));
+    // The distance is the tag's: the camera stands `distance` from the device's tag, and aims
+    // between the tag and the hub, off by up to 12 cm.
     const Eigen::Vector3d hub = d.world_T_device.translation();
-    const Eigen::Vector3d aim = hub + aim_r * (std::cos(aim_a) * axes.col(0) + std::sin(aim_a) * axes.col(1));
+    const Eigen::Vector3d tag_centre = d.tags.front().pose_world.translation();
+    const Eigen::Vector3d aim =
+        0.5 * (hub + tag_centre) + aim_r * (std::cos(aim_a) * axes.col(0) + std::sin(aim_a) * axes.col(1));
     sim::CameraSnapshot snapshot;
     snapshot.frame_index = uint64_t(view);
-    snapshot.world_T_camera =
-        sim::opticalFrameLookingAt(hub + distance * dir, aim) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+    snapshot.world_T_camera = sim::opticalFrameLookingAt(tag_centre + distance * dir, aim) *
+                              Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
     snapshot.devices = b.devices;
     snapshot.handle_angle_rad.assign(b.devices.size(), angle);
     snapshot.push_m.assign(b.devices.size(), 0.0);
     const perception::GrayImage image = b.camera->render(snapshot);
+    if (view == save_view)
+    {
+      FILE* f = std::fopen(save_path.c_str(), "wb");
+      if (!f)
+      {
+        std::cerr << "perception_eval: cannot write " << save_path << "\n";
+        return 2;
+      }
+      std::fprintf(f, "P5\n%d %d\n255\n", image.width, image.height);
+      std::fwrite(image.pixels.data(), 1, image.pixels.size(), f);
+      std::fclose(f);
+    }
 
     const Eigen::Isometry3d camera_T_world = snapshot.world_T_camera.inverse();
     const auto& k = b.camera->intrinsics();
-    const auto tags = b.perceiver->detectTags(image);
+    const auto tags = b.perceiver->detectTags(image, d.name);
     for (const auto& seen : tags)
     {
       bool known = false;
@@ -213,15 +263,23 @@ int main(int argc, char** argv)
       for (const auto& seen : tags)
         if (seen.id == tag.id)
           match = &seen;
-      const bool in_view = tagInView(tag, camera_T_world, k);
+      const bool in_view = tagInView(tag, d, snapshot.world_T_camera, k);
       tags_in_view += in_view ? 1 : 0;
       if (in_view && match)
         ++tags_detected;
+      if (verbose && in_view && !match)
+        std::fprintf(stderr, "view %d (%s, %.2f m, %.0f deg off axis): tag %d in view, not detected\n", view,
+                     d.name.c_str(), distance, off_axis * 180 / M_PI, tag.id);
       if (match)
       {
         const double err_mm =
             1e3 * (match->pose_camera.translation() - (camera_T_world * tag.pose_world).translation()).norm();
         (near ? err_near_mm : err_far_mm).push_back(err_mm);
+        if (verbose && err_mm > 0.0)
+          std::fprintf(
+              stderr, "view %d (%s, %.2f m, %.0f deg off axis): tag %d error %.1f mm%s, margin %.0f, pose error %.2g\n",
+              view, d.name.c_str(), distance, off_axis * 180 / M_PI, tag.id, err_mm,
+              in_view ? "" : " (not wholly in view)", match->decision_margin, match->pose_error);
       }
     }
     const DeviceObservation obs = b.perceiver->observe(d.name, tags, image, Eigen::Isometry3d::Identity());
@@ -229,13 +287,14 @@ int main(int argc, char** argv)
     {
       ++handles_in_view;
       const double sym = d.handle.symmetryRad();
-      if (obs.handle_symmetry_rad > 0.0)
-        angle_err_deg.push_back(perception::angleDistanceModulo(obs.handle_angle_rad, angle, sym) * 180.0 / M_PI);
-      else
-      {
-        ++handles_missed;
-        angle_err_deg.push_back(0.5 * sym * 180.0 / M_PI);
-      }
+      const double err_deg = obs.handle_symmetry_rad > 0.0
+                                 ? perception::angleDistanceModulo(obs.handle_angle_rad, angle, sym) * 180.0 / M_PI
+                                 : 0.5 * sym * 180.0 / M_PI;
+      handles_missed += obs.handle_symmetry_rad > 0.0 ? 0 : 1;
+      angle_err_deg.push_back(err_deg);
+      if (verbose && err_deg > 3.0)
+        std::fprintf(stderr, "view %d (%s, %.2f m, %.0f deg off axis): handle error %.1f deg; %s\n", view,
+                     d.name.c_str(), distance, off_axis * 180 / M_PI, err_deg, obs.message.c_str());
     }
   }
   std::printf("tag_pos_err_mm_p95_near %.2f\n", percentile95(err_near_mm));

@@ -18,5 +18,6 @@ valves:
 tags:
   # Marks the valve for perception: on the wall beside it (the T-bar stands 71 mm off the wall,
   # SIM_PARAMS §2.1), facing the robot (its z into the wall: rpy -90°, 0, -90°); its x axis
-  # (the robot's right) is the handle's direction at angle 0.
-  - {id: 3, size_m: 0.04, position: [0.92, 0.07, 0.95], rpy: [-1.5708, 0, -1.5708], attached_to: needle_valve}
+  # (the robot's right) is the handle's direction at angle 0. 12 cm from the stem, the T-bar
+  # cannot hide it from views within 40° of the stem (docs/perception.md).
+  - {id: 3, size_m: 0.04, position: [0.92, 0.12, 0.95], rpy: [-1.5708, 0, -1.5708], attached_to: needle_valve}

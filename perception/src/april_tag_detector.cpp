@@ -75,9 +75,10 @@ AprilTagDetector::AprilTagDetector(const AprilTagDetectorOptions& options)
     : options_(options), library_(std::make_unique<Library>(options))
 {
   if (options.nthreads < 1 || !(options.quad_decimate >= 1.0) || options.max_corrected_bits < 0 ||
-      options.max_corrected_bits > 3)
+      options.max_corrected_bits > 3 || !(options.max_relative_pose_error > 0.0))
     throw std::invalid_argument(
-        "AprilTagDetector: expected nthreads >= 1, quad_decimate >= 1 and max_corrected_bits in 0..3");
+        "AprilTagDetector: expected nthreads >= 1, quad_decimate >= 1, max_corrected_bits in 0..3 and "
+        "max_relative_pose_error > 0");
 }
 
 AprilTagDetector::~AprilTagDetector() = default;
@@ -113,7 +114,7 @@ std::vector<TagObservation> AprilTagDetector::detect(const GrayImage& image, con
     };
     PoseMatrices m;
     const double error = estimate_tag_pose(&info, &m.pose);
-    if (!m.pose.R || !m.pose.t)
+    if (!m.pose.R || !m.pose.t || !(error <= options_.max_relative_pose_error * size_m * size_m))
       continue;
     TagObservation tag;
     tag.id = det->id;

@@ -13,10 +13,22 @@ namespace
 constexpr double kFullConfidenceMargin = 100.0;
 }  // namespace
 
-DevicePerceiver::DevicePerceiver(std::vector<DeviceModel> devices, const CameraIntrinsics& intrinsics,
-                                 const AprilTagDetectorOptions& detector_options)
-    : devices_(std::move(devices)), intrinsics_(intrinsics), detector_(detector_options)
+namespace
 {
+AprilTagDetectorOptions withDecimation(AprilTagDetectorOptions o, double quad_decimate)
+{
+  o.quad_decimate = quad_decimate;
+  return o;
+}
+}  // namespace
+
+DevicePerceiver::DevicePerceiver(std::vector<DeviceModel> devices, const CameraIntrinsics& intrinsics,
+                                 const DevicePerceiverOptions& options)
+    : devices_(std::move(devices)), intrinsics_(intrinsics), detector_(options.detector)
+{
+  if (options.fallback_quad_decimate > 0.0)
+    fallback_detector_ =
+        std::make_unique<AprilTagDetector>(withDecimation(options.detector, options.fallback_quad_decimate));
   std::set<std::string> names;
   for (const auto& d : devices_)
   {
@@ -31,7 +43,8 @@ DevicePerceiver::DevicePerceiver(std::vector<DeviceModel> devices, const CameraI
         throw std::invalid_argument("DevicePerceiver: tag " + std::to_string(tag.id) +
                                     " marks two devices or appears twice; each tag id must be unique");
     }
-    estimators_.push_back(d.handle.order() > 0 ? std::make_unique<HandleAngleEstimator>(d.handle) : nullptr);
+    estimators_.push_back(d.handle.order() > 0 ? std::make_unique<HandleAngleEstimator>(d.handle, options.handle)
+                                               : nullptr);
   }
 }
 
@@ -51,14 +64,22 @@ std::string DevicePerceiver::deviceNames() const
   return out.empty() ? "none" : out;
 }
 
-std::vector<TagObservation> DevicePerceiver::detectTags(const GrayImage& image)
+std::vector<TagObservation> DevicePerceiver::detectTags(const GrayImage& image, const std::string& wanted_device)
 {
-  return detector_.detect(image, intrinsics_,
-                          [this](int id)
-                          {
-                            auto it = tag_size_m_.find(id);
-                            return it == tag_size_m_.end() ? 0.0 : it->second;
-                          });
+  const auto size_of = [this](int id)
+  {
+    auto it = tag_size_m_.find(id);
+    return it == tag_size_m_.end() ? 0.0 : it->second;
+  };
+  std::vector<TagObservation> tags = detector_.detect(image, intrinsics_, size_of);
+  const DeviceModel* wanted = wanted_device.empty() ? nullptr : find(wanted_device);
+  if (!wanted || !fallback_detector_)
+    return tags;
+  for (const auto& seen : tags)
+    for (const auto& tag : wanted->tags)
+      if (seen.id == tag.id)
+        return tags;
+  return fallback_detector_->detect(image, intrinsics_, size_of);
 }
 
 DeviceObservation DevicePerceiver::observe(const std::string& device, const std::vector<TagObservation>& tags,
@@ -124,6 +145,10 @@ DeviceObservation DevicePerceiver::observe(const std::string& device, const std:
     const HandleAngleMeasurement angle = estimator->estimate(image, intrinsics_, camera_T_device);
     if (angle.measured)
     {
+      // The hub where the handle was found: the tag's rotation is less sure than the match.
+      camera_T_device.translation() +=
+          camera_T_device.linear() * Eigen::Vector3d(angle.hub_offset_m.x(), angle.hub_offset_m.y(), 0.0);
+      obs.pose_base = base_T_camera * camera_T_device;
       obs.handle_angle_rad = angle.angle_rad;
       obs.handle_symmetry_rad = angle.symmetry_rad;
       obs.quality *= std::clamp(angle.score, 0.0, 1.0);

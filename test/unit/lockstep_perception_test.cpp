@@ -182,7 +182,7 @@ TEST(LockstepPerceptionTest, AWrongDetectionReportsAWrongPoseThenAWrongId)
   ASSERT_EQ(perception.state(), State::SUCCEEDED) << perception.result().message;
   const double off_m =
       (perception.result().pose_base.translation() - trueDeviceInBase(*sim, devices.front()).translation()).norm();
-  EXPECT_GT(off_m, 0.03) << "the wrong pose should move the device by about 5 cm";
+  EXPECT_GT(off_m, 0.05) << "the wrong pose should move the device by about 10 cm";
 
   ASSERT_EQ(perception.request("needle_valve"), "");
   pollUntilAnswered(*sim, perception);

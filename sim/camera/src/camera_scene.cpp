@@ -70,7 +70,8 @@ std::vector<SceneDevice> sceneDevices(const SceneConfig& scene)
     d.handle.spokes = d.handle.kind == perception::HandleModel::Kind::WHEEL ? v.params.spokes : 0;
     d.handle.brighter_than_background = true;  // bare metal on a painted body, as drawn
     // The body behind the handle: a needle valve's block (SIM_PARAMS §2.1: 65 × 50 mm), a
-    // globe valve's yoke (a 40 mm wide column) well behind its wheel.
+    // globe valve's yoke (a column 40 mm wide, along the device's y: up when the tag's x is
+    // horizontal) well behind its wheel.
     if (d.handle.kind == perception::HandleModel::Kind::T_BAR)
     {
       d.body_half_m = { 0.0325, 0.025 };
@@ -78,7 +79,7 @@ std::vector<SceneDevice> sceneDevices(const SceneConfig& scene)
     }
     else
     {
-      d.body_half_m = { 0.14, 0.02 };
+      d.body_half_m = { 0.02, 0.14 };
       d.body_depth_m = 0.05;
     }
     d.wall_depth_m = wallDepth(d);

@@ -301,11 +301,15 @@ perception::GrayImage WristCameraRenderer::draw(const CameraSnapshot& snapshot, 
   layers.insert(layers.begin(), walls.begin(), walls.end());
 
   cv::Mat canvas(k.height, k.width, CV_32F);
+  std::vector<double> across(size_t(k.width));
+  for (int x = 0; x < k.width; ++x)
+    across[size_t(x)] = 18.0 * std::sin(x / 97.0 + 0.7);
   for (int y = 0; y < k.height; ++y)
   {
     float* row = canvas.ptr<float>(y);
+    const double down = std::cos(y / 131.0 + 0.3);
     for (int x = 0; x < k.width; ++x)
-      row[x] = float(60.0 + 18.0 * std::sin(x / 97.0 + 0.7) * std::cos(y / 131.0 + 0.3));
+      row[x] = float(60.0 + across[size_t(x)] * down);
   }
 
   const double near_m = params_.min_range_m;
@@ -344,28 +348,55 @@ perception::GrayImage WristCameraRenderer::draw(const CameraSnapshot& snapshot, 
       x1 = std::min(k.width, int(std::ceil(umax)) + 1);
       y1 = std::min(k.height, int(std::ceil(vmax)) + 1);
     }
-    const int samples = l.shape == Layer::Shape::WALL ? 2 : kSamples;
-    const double inv = 1.0 / samples;
+    // One sample at every pixel corner; a pixel whose four corners agree is taken as uniform,
+    // the others (edges) get kSamples × kSamples samples.
+    auto sampleAt = [&](double u, double v, float& grey)
+    {
+      const Eigen::Vector3d d = k.ray(u, v);
+      const double denom = n.dot(d);
+      if (std::abs(denom) < 1e-12)
+        return false;
+      const double depth = n_dot_p0 / denom;  // the ray's z = 1, so this is the point's z
+      if (depth < near_m)
+        return false;
+      const Eigen::Vector3d local = depth * d - p0;
+      return l.shade(r.col(0).dot(local), r.col(1).dot(local), grey);
+    };
+    const int gw = x1 - x0 + 1, gh = y1 - y0 + 1;
+    if (gw < 2 || gh < 2)
+      continue;
+    std::vector<float> corner_grey(size_t(gw) * size_t(gh), 0.0f);
+    std::vector<uint8_t> corner_hit(size_t(gw) * size_t(gh), 0);
+    for (int j = 0; j < gh; ++j)
+      for (int i = 0; i < gw; ++i)
+      {
+        const size_t c = size_t(j) * size_t(gw) + size_t(i);
+        corner_hit[c] = sampleAt(x0 + i, y0 + j, corner_grey[c]) ? 1 : 0;
+      }
+    const double inv = 1.0 / kSamples;
     for (int y = y0; y < y1; ++y)
     {
       float* row = canvas.ptr<float>(y);
       for (int x = x0; x < x1; ++x)
       {
+        const size_t c00 = size_t(y - y0) * size_t(gw) + size_t(x - x0), c10 = c00 + 1, c01 = c00 + size_t(gw),
+                     c11 = c01 + 1;
+        const int corners_hit = corner_hit[c00] + corner_hit[c10] + corner_hit[c01] + corner_hit[c11];
+        if (corners_hit == 0)
+          continue;  // (shapes are many pixels wide: one that misses all four corners misses the pixel)
+        if (corners_hit == 4 && corner_grey[c00] == corner_grey[c10] && corner_grey[c00] == corner_grey[c01] &&
+            corner_grey[c00] == corner_grey[c11])
+        {
+          row[x] = corner_grey[c00];
+          continue;
+        }
         int hits = 0;
         float sum = 0.0f;
-        for (int sy = 0; sy < samples; ++sy)
-          for (int sx = 0; sx < samples; ++sx)
+        for (int sy = 0; sy < kSamples; ++sy)
+          for (int sx = 0; sx < kSamples; ++sx)
           {
-            const Eigen::Vector3d d = k.ray(x + (sx + 0.5) * inv, y + (sy + 0.5) * inv);
-            const double denom = n.dot(d);
-            if (std::abs(denom) < 1e-12)
-              continue;
-            const double depth = n_dot_p0 / denom;  // the ray's z = 1, so this is the point's z
-            if (depth < near_m)
-              continue;
-            const Eigen::Vector3d local = depth * d - p0;
             float grey;
-            if (l.shade(r.col(0).dot(local), r.col(1).dot(local), grey))
+            if (sampleAt(x + (sx + 0.5) * inv, y + (sy + 0.5) * inv, grey))
             {
               ++hits;
               sum += grey;

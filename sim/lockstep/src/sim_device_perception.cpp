@@ -6,7 +6,7 @@ namespace adaptive_bt::lockstep
 {
 namespace
 {
-constexpr double kWrongShiftM = 0.05;
+constexpr double kWrongShiftM = 0.10;  // beyond the hub search (3 cm): the handle cannot undo it
 constexpr double kWrongTurnRad = 0.35;
 constexpr int kTag36h11Codes = 587;
 }  // namespace
@@ -83,7 +83,7 @@ void SimDevicePerception::capture()
   image_ = renderer_.render(sim::takeSnapshot(*sim_, devices_, frame_index));
   const Eigen::Isometry3d base_T_camera =
       sim::cameraInArmBase(sim_->arm(), sim_->config().camera, reading.position_rad.head(dof));
-  std::vector<TagObservation> tags = perceiver_.detectTags(image_);
+  std::vector<TagObservation> tags = perceiver_.detectTags(image_, device_);
   if (sim_->wrongDetection())
     corrupt(tags, *perceiver_.find(device_));
   pending_ = perceiver_.observe(device_, tags, image_, base_T_camera);

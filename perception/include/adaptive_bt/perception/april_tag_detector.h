@@ -21,13 +21,20 @@ struct AprilTagDetectorOptions
   double decode_sharpening = 0.25;
   int max_corrected_bits = 1;         ///< bit errors the decoder may correct (the library's default is 2)
   double min_decision_margin = 25.0;  ///< weaker decodes are dropped as unreliable
+  /// The pose estimator's object-space error over the tag's size squared, above which a
+  /// detection is dropped as a gross outlier: a tag partly hidden (by a handle in front of it)
+  /// can decode well with its quad cut, and its pose centimetres off. On rendered views
+  /// whole tags stayed below 1.6e-3; cut ones spread from 1.7e-4 to 3e-2, so this catches
+  /// only the worst of them: keep tags where handles cannot hide them.
+  double max_relative_pose_error = 5e-3;
 };
 
 /// tag36h11 detection and pose with Debian's libapriltag (kept private to this class).
 ///
 /// detect() finds every tag36h11 tag in an image and estimates the pose of those whose size
 /// it is told (estimate_tag_pose, the library's only exported pose estimator). Tags of
-/// unknown size are left out: without a size a pose has no scale.
+/// unknown size are left out: without a size a pose has no scale. So are weak decodes and
+/// poses that fit their corners badly (see the options).
 ///
 /// Threading: one thread at a time per instance (the library keeps per-detector state).
 class AprilTagDetector

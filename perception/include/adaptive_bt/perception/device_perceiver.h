@@ -15,6 +15,16 @@
 
 namespace adaptive_bt::perception
 {
+struct DevicePerceiverOptions
+{
+  AprilTagDetectorOptions detector;  ///< the first pass (decimation 2: fast)
+  /// When none of the wanted device's tags is found, the image is searched again at this
+  /// decimation (0: never). At 2, tags of 4 cm are lost beyond about 0.6 m when seen
+  /// obliquely (25 px across); at 1.5 every one in perception_eval's views is found.
+  double fallback_quad_decimate = 1.5;
+  HandleAngleOptions handle;
+};
+
 /// One image to a DeviceObservation: tags, then the device's pose from its tags, then the
 /// handle's angle on the view the pose rectifies.
 ///
@@ -23,8 +33,12 @@ namespace adaptive_bt::perception
 ///   arm base frame is base_T_camera times that, with base_T_camera from forward kinematics
 ///   at the image's time.
 /// - The handle angle is measured when the device has a handle and its ring lies in the image.
+/// - The handle's match also finds the hub within a few centimetres of where the tags put it
+///   (HandleAngleEstimator); the device's position is corrected to it.
 /// - quality = the best tag's decision margin / 100 (capped at 1), times the angle match's
 ///   score when an angle was measured.
+/// - Tags are searched for at decimation 2, and again at the fallback decimation when none
+///   of the wanted device's tags was found (slower: see docs/perception.md).
 ///
 /// Two steps, so a caller can act between them (the lockstep host injects wrong detections):
 /// detectTags() then observe(); perceive() does both.
@@ -36,7 +50,7 @@ class DevicePerceiver
 public:
   /// Throws std::invalid_argument when two devices share a name, or a tag id appears twice.
   DevicePerceiver(std::vector<DeviceModel> devices, const CameraIntrinsics& intrinsics,
-                  const AprilTagDetectorOptions& detector_options = {});
+                  const DevicePerceiverOptions& options = {});
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const std::vector<DeviceModel>& devices() const { return devices_; }
@@ -45,8 +59,10 @@ public:
   /// "a, b and c": the known devices, for error messages.
   std::string deviceNames() const;
 
-  /// Every tag of a known id in the image (a tag must have a size to have a pose).
-  std::vector<TagObservation> detectTags(const GrayImage& image);
+  /// Every tag of a known id in the image (a tag must have a size to have a pose). When
+  /// `wanted_device` names a device none of whose tags the first pass found, the fallback
+  /// pass's tags.
+  std::vector<TagObservation> detectTags(const GrayImage& image, const std::string& wanted_device = "");
 
   /// The device from tags already detected in `image`. found == false with the reason in
   /// message when the device is unknown or none of its tags is among `tags`.
@@ -55,13 +71,14 @@ public:
 
   DeviceObservation perceive(const std::string& device, const GrayImage& image, const Eigen::Isometry3d& base_T_camera)
   {
-    return observe(device, detectTags(image), image, base_T_camera);
+    return observe(device, detectTags(image, device), image, base_T_camera);
   }
 
 private:
   std::vector<DeviceModel> devices_;
   CameraIntrinsics intrinsics_;
   AprilTagDetector detector_;
+  std::unique_ptr<AprilTagDetector> fallback_detector_;  ///< null: no second pass
   std::map<int, double> tag_size_m_;
   std::vector<std::unique_ptr<HandleAngleEstimator>> estimators_;  ///< per device; null without a handle
 };

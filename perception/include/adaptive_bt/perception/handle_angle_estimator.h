@@ -17,6 +17,11 @@ struct HandleAngleOptions
   double inner_radius_fraction = 0.35;  ///< the ring starts this far out (of the handle's radius): the hub is round
   double outer_radius_fraction = 1.0;   ///< and ends here (a wheel's rim is left out: it is round too)
   double min_score = 0.3;               ///< a weaker match is reported as not measured
+  /// The hub is searched for within this distance (in the handle's plane) of where the device
+  /// pose puts it: the pose comes from a tag 10–20 cm away, and a tag's rotation is its
+  /// least certain part (several degrees near head-on), so the hub may be 1–3 cm off.
+  /// 0: trust the pose.
+  double hub_search_radius_m = 0.03;
 };
 
 /// The handle's angle from one image, modulo its symmetry.
@@ -26,7 +31,10 @@ struct HandleAngleMeasurement
   double angle_rad = 0.0;     ///< in [0, symmetry_rad)
   double symmetry_rad = 0.0;  ///< the model's symmetry (0: nothing measured)
   double score = 0.0;         ///< the template match's normalised correlation, −1…1
-  std::string message;        ///< why not measured
+  /// Where the hub was found, in the handle's plane (device x, y), relative to where the
+  /// device pose put it.
+  Eigen::Vector2d hub_offset_m = Eigen::Vector2d::Zero();
+  std::string message;  ///< why not measured
 };
 
 /// Rotation-invariant template matching of a handle (OpenCV, private to this class).
@@ -39,6 +47,10 @@ struct HandleAngleMeasurement
 /// and the rim and smooth lighting drop out). The symmetry is explicit: the correlation is
 /// averaged over the handle's N identical positions before the peak is taken, which
 /// sub-bin interpolation refines, and the angle comes out modulo 2π/N.
+///
+/// The hub itself is searched for around where the pose puts it, coarse to fine: the match
+/// score on a coarse polar grid over a 5 × 5 lattice of centres, again on a finer lattice
+/// around the best, then on the full grid around that; the best centre gives the angle.
 ///
 /// Threading: estimate() is const and keeps no state; any number of threads may call it.
 class HandleAngleEstimator

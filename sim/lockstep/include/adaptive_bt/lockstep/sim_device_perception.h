@@ -30,7 +30,7 @@ namespace adaptive_bt::lockstep
 /// Faults (the scene's, active at the exposure):
 /// - perception_dropout: the request FAILS ("perception dropout").
 /// - wrong_detection: one tag of the requested device is reported wrongly, alternating per
-///   request between a wrong pose (moved 5 cm along the tag's x and turned 0.35 rad about its
+///   request between a wrong pose (moved 10 cm along the tag's x and turned 0.35 rad about its
 ///   z) and a wrong id (another device's, or an id nobody uses).
 ///
 /// Threading: tick thread (with the simulator); no method blocks.
