@@ -327,6 +327,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 
   # Perception on images of the synthetic wrist camera, and behind DevicePerception in lockstep.
+  abt_add_unit_test(camera_scene_test test/unit/camera_scene_test.cpp)
+  target_link_libraries(camera_scene_test adaptive_bt_sim_camera)
   abt_add_unit_test(perception_test test/unit/perception_test.cpp)
   target_link_libraries(perception_test adaptive_bt_sim_camera adaptive_bt_perception)
   abt_add_unit_test(handle_angle_test test/unit/handle_angle_test.cpp)
