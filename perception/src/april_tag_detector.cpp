@@ -32,6 +32,7 @@ struct AprilTagDetector::Library
     detector->quad_sigma = float(o.quad_sigma);
     detector->refine_edges = o.refine_edges;
     detector->decode_sharpening = o.decode_sharpening;
+    detector->qtp.min_white_black_diff = o.min_white_black_diff;
   }
   ~Library() { release(); }
   void release()

@@ -222,8 +222,10 @@ HandleAngleMeasurement HandleAngleEstimator::estimate(const GrayImage& image, co
   // The hub, coarse to fine: a 5 × 5 lattice over the search radius, then a 5 × 5 lattice a
   // quarter as wide around the best, both on the coarse grid; then 3 × 3 on the fine grid.
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  Match best = matchAt(t.fine, t.model, source, intrinsics, camera_T_device, centre);
-  if (t.options.hub_search_radius_m > 0.0)
+  Match best;
+  if (t.options.hub_search_radius_m <= 0.0)
+    best = matchAt(t.fine, t.model, source, intrinsics, camera_T_device, centre);
+  else
   {
     struct Stage
     {
@@ -254,13 +256,9 @@ HandleAngleMeasurement HandleAngleEstimator::estimate(const GrayImage& image, co
       if (!stage_best.ok)
         break;
     }
-    if (stage_best.ok && (!best.ok || stage_best.score > best.score))
-    {
-      best = stage_best;
+    best = stage_best;
+    if (best.ok)
       m.hub_offset_m = centre;
-    }
-    else if (!best.ok && best.why.empty())
-      best.why = stage_best.why;
   }
   if (!best.ok)
   {

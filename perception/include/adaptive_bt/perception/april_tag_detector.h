@@ -17,6 +17,11 @@ struct AprilTagDetectorOptions
   int nthreads = 1;
   double quad_decimate = 2.0;
   double quad_sigma = 0.0;
+  /// A 4 × 4 tile whose grey levels span less than this is not segmented (the library's
+  /// default is 5). Sensor noise of a few grey levels spans more than 5 in every tile, and
+  /// segmenting that noise made detection 8 times slower; a tag's black-to-white step is
+  /// well above 25 even in dim light.
+  int min_white_black_diff = 25;
   bool refine_edges = true;
   double decode_sharpening = 0.25;
   int max_corrected_bits = 1;         ///< bit errors the decoder may correct (the library's default is 2)
