@@ -106,6 +106,20 @@ TEST(LockstepPerceptionTest, TheGlobeValvesWheelIsMeasuredModuloItsSpokes)
             3.0);
 }
 
+TEST(LockstepPerceptionTest, TheEStopIsFoundWithoutAnAngle)
+{
+  auto sim = std::make_shared<sim::Simulator>(sceneLookingAt("estop.yaml", 0.4));
+  SimDevicePerception perception(sim);
+  ASSERT_EQ(perception.request("estop"), "");
+  pollUntilAnswered(*sim, perception);
+  ASSERT_EQ(perception.state(), State::SUCCEEDED) << perception.result().message;
+  EXPECT_EQ(perception.result().handle_symmetry_rad, 0.0) << "a round head has no angle";
+  const auto devices = sim::sceneDevices(sim->config());
+  EXPECT_LT(
+      (perception.result().pose_base.translation() - trueDeviceInBase(*sim, devices.front()).translation()).norm(),
+      0.015);
+}
+
 TEST(LockstepPerceptionTest, TheAnswerComesAfterTheNextFrameAndTheProcessingTime)
 {
   auto sim = std::make_shared<sim::Simulator>(sceneLookingAt("needle_valve.yaml", 0.4));
