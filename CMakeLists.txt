@@ -169,6 +169,25 @@ foreach(lib ${ABT_SHIPPED_LIBRARIES})
   target_link_libraries(adaptive_bt_shipped_registry PUBLIC ${lib}_classes)
 endforeach()
 
+#------------------------------------------------------------------------------------ planning
+# Motion planning (ROS-free, docs/planning.md). OMPL and FCL stay private, each in one .cpp:
+# a file that includes them costs seconds and hundreds of MB to compile.
+find_package(ompl REQUIRED)  # OMPL 1.5.2: variables only, no imported target
+find_package(fcl REQUIRED)   # imported target `fcl`
+add_library(adaptive_bt_planning
+  planning/src/cartesian_planner.cpp
+  planning/src/collision_checker.cpp
+  planning/src/collision_shape.cpp
+  planning/src/joint_space_planner.cpp
+  planning/src/path_timing.cpp
+  planning/src/planning_engine.cpp
+  planning/src/robot_geometry.cpp
+  planning/src/scene_geometry.cpp)
+target_include_directories(adaptive_bt_planning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/planning/include>)
+target_link_libraries(adaptive_bt_planning PUBLIC adaptive_bt_api adaptive_bt_sim PRIVATE ${OMPL_LIBRARIES} fcl)
+# OMPL's headers only where they are used (its OMPL_INCLUDE_DIRS also lists /usr/include).
+set_source_files_properties(planning/src/joint_space_planner.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${OMPL_INCLUDE_DIR}")
+
 #------------------------------------------------------------------------------ lockstep host
 # The simulator behind the robot interfaces, in one process (ROS-free): above sim/ and the
 # runtime, below the tools.
@@ -179,9 +198,10 @@ add_library(adaptive_bt_lockstep
   sim/lockstep/src/sim_clock.cpp
   sim/lockstep/src/sim_device_state_source.cpp
   sim/lockstep/src/sim_gripper.cpp
-  sim/lockstep/src/sim_joint_state_source.cpp)
+  sim/lockstep/src/sim_joint_state_source.cpp
+  sim/lockstep/src/sim_motion_planner.cpp)
 target_include_directories(adaptive_bt_lockstep PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep/include>)
-target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim)
+target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim adaptive_bt_planning)
 
 #------------------------------------------------------------------------------- ROS layers
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
@@ -265,6 +285,12 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The simulator (ROS-free).
   abt_add_unit_test(sim_test test/unit/sim_test.cpp)
   target_link_libraries(sim_test adaptive_bt_sim)
+
+  # Motion planning (ROS-free): the collision model, OMPL, Cartesian paths, the lockstep planner.
+  abt_add_unit_test(planning_test test/unit/planning_test.cpp)
+  target_link_libraries(planning_test adaptive_bt_planning)
+  abt_add_unit_test(sim_motion_planner_test test/unit/sim_motion_planner_test.cpp)
+  target_link_libraries(sim_motion_planner_test adaptive_bt_lockstep)
 
   # The hardware nodelet's goal hand-over (header-only, ROS-free).
   abt_add_unit_test(goal_slot_test test/unit/goal_slot_test.cpp)
@@ -386,6 +412,10 @@ if(ADAPTIVE_BT_BENCH)
     target_link_libraries(bench_sim adaptive_bt_sim benchmark::benchmark)
     target_compile_definitions(bench_sim PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     set_target_properties(bench_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    add_executable(bench_planning bench/bench_planning.cpp)
+    target_link_libraries(bench_planning adaptive_bt_planning benchmark::benchmark)
+    target_compile_definitions(bench_planning PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    set_target_properties(bench_planning PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     add_executable(bench_adaptive bench/bench_adaptive.cpp)
     target_link_libraries(bench_adaptive adaptive_bt_runtime adaptive_bt_shipped_registry benchmark::benchmark)
     set_target_properties(bench_adaptive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -412,7 +442,7 @@ endif()
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # Plugin libraries go where plugin_description.xml's "lib/lib<name>" finds them.
   install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime adaptive_bt_plugin_loader adaptive_bt_sim
-    adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
+    adaptive_bt_planning adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

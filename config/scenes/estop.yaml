@@ -7,3 +7,7 @@ estops:
   - {file: ../devices/estop.yaml, cap: [0.8, 0.0, 0.9], axis_out: [-1, 0, 0], latched: false}
 tags:
   - {id: 20, size_m: 0.04, position: [0.8, 0.06, 0.9], rpy: [0, -1.5708, 0], attached_to: estop}
+obstacles:
+  # The e-stop's housing (60 x 60 x 50 mm, SIM_PARAMS.md §2.1) behind its head, and the panel.
+  - {name: estop_housing, shape: box, size_m: [0.05, 0.06, 0.06], position: [0.85, 0, 0.9]}
+  - {name: panel, shape: box, size_m: [0.05, 1.0, 1.0], position: [0.9, 0, 0.9]}

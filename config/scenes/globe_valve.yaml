@@ -7,3 +7,9 @@ valves:
   - {file: ../devices/globe_valve.yaml, hub: [0.85, 0.0, 0.9], axis: [-1, 0, 0], rotation_from_closed_rad: 4.0}
 tags:
   - {id: 5, size_m: 0.04, position: [0.85, 0.12, 0.9], rpy: [0, -1.5708, 0], attached_to: globe_valve}
+obstacles:
+  # The valve's mount for the planner (SIM_PARAMS.md §2.1: the handwheel 325 mm above a
+  # 110 x 50 x 280 mm base): stem, body, and the wall behind it.
+  - {name: globe_valve_stem, shape: cylinder, radius_m: 0.008, length_m: 0.0355, position: [0.8773, 0, 0.9], rpy: [0, 1.5708, 0]}
+  - {name: globe_valve_body, shape: box, size_m: [0.28, 0.11, 0.05], position: [1.035, 0, 0.9]}
+  - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [1.2, 0, 0.9]}

@@ -16,3 +16,6 @@ tags:
   - {id: 12, size_m: 0.03, position: [0.62, -0.05, 0.58], attached_to: orange}
   - {id: 13, size_m: 0.03, position: [0.62, -0.15, 0.58], attached_to: toy_banana}
 basket: {position: [0.45, -0.4, 0.55], size_m: [0.3, 0.2, 0.12]}
+obstacles:
+  # The table the items stand on (its top at the tags' height).
+  - {name: table, shape: box, size_m: [0.25, 0.5, 0.05], position: [0.625, 0, 0.555]}

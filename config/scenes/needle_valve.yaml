@@ -18,3 +18,9 @@ valves:
 tags:
   # Marks the valve's unrotated handle pose for perception; on the wall beside the hub.
   - {id: 3, size_m: 0.04, position: [0.85, 0.07, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}
+obstacles:
+  # The valve's mount for the planner (SIM_PARAMS.md §2.1: the handle 71 mm above a 65 x 50 x 30 mm
+  # base): stem, body, and the wall behind it.
+  - {name: needle_valve_stem, shape: cylinder, radius_m: 0.005, length_m: 0.035, position: [0.8737, 0, 0.95], rpy: [0, 1.5708, 0]}
+  - {name: needle_valve_body, shape: box, size_m: [0.03, 0.065, 0.05], position: [0.906, 0, 0.95]}
+  - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [0.946, 0, 0.95]}

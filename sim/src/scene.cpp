@@ -146,6 +146,47 @@ GroceryParams readGrocery(Reader& r, GroceryParams p)
   return p;
 }
 
+/// `position` and `rpy` (fixed axes x, then y, then z) of a scene entry.
+Eigen::Isometry3d readPositionRpy(Reader& r)
+{
+  const Eigen::Vector3d rpy = r.vec3("rpy", Eigen::Vector3d::Zero());
+  return Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) *
+         Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+}
+
+/// One fixed solid of `obstacles:` (obstacle_spec.h).
+ObstacleSpec readObstacle(Reader& r)
+{
+  ObstacleSpec o;
+  o.name = r.get<std::string>("name", "");
+  if (o.name.empty())
+    throw std::runtime_error(r.where() + ": 'name' is missing (each obstacle needs a name for error messages)");
+  const std::string shape = r.get<std::string>("shape", "");
+  if (shape == "box")
+  {
+    o.shape = ObstacleSpec::Shape::BOX;
+    o.size_m = r.vec3("size_m", o.size_m);
+    if (!(o.size_m.minCoeff() > 0.0))
+      throw std::runtime_error(r.where() + ": 'size_m' of a box must be 3 positive edge lengths");
+  }
+  else if (shape == "cylinder")
+  {
+    o.shape = ObstacleSpec::Shape::CYLINDER;
+    o.radius_m = r.positive("radius_m", 0.0);
+    o.length_m = r.positive("length_m", 0.0);
+  }
+  else if (shape == "sphere")
+  {
+    o.shape = ObstacleSpec::Shape::SPHERE;
+    o.radius_m = r.positive("radius_m", 0.0);
+  }
+  else
+    throw std::runtime_error(r.where() + ": 'shape' must be box, cylinder or sphere, not '" + shape + "'");
+  o.pose_world = readPositionRpy(r);
+  return o;
+}
+
 /// A device or object file on its own: read with the defaults, every key checked.
 template <typename Params, typename ReadFn>
 Params loadParamsFile(const std::string& path, ReadFn read)
@@ -282,11 +323,7 @@ SceneConfig loadScene(const std::string& path)
     if (tag.id < 0 || tag.id > 586)
       throw std::runtime_error(r.where() + ": 'id' must be a tag36h11 id, 0 to 586");
     tag.size_m = r.positive("size_m", tag.size_m);
-    const Eigen::Vector3d rpy = r.vec3("rpy", Eigen::Vector3d::Zero());
-    tag.pose_world = Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) *
-                     Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    tag.pose_world = readPositionRpy(r);
     tag.attached_to = r.get<std::string>("attached_to", "");
     r.checkAllKnown();
     c.tags.push_back(tag);
@@ -301,6 +338,13 @@ SceneConfig loadScene(const std::string& path)
       c.basket.size_m = r.vec3("size_m", c.basket.size_m);
       r.checkAllKnown();
     }
+  }
+  i = 0;
+  for (const auto& o : list("obstacles"))
+  {
+    Reader r(o, path + ": obstacles[" + std::to_string(i++) + "]");
+    c.obstacles.push_back(readObstacle(r));
+    r.checkAllKnown();
   }
   i = 0;
   for (const auto& f : list("faults"))

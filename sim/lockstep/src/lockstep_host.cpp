@@ -7,6 +7,7 @@
 #include "adaptive_bt/lockstep/sim_device_state_source.h"
 #include "adaptive_bt/lockstep/sim_gripper.h"
 #include "adaptive_bt/lockstep/sim_joint_state_source.h"
+#include "adaptive_bt/lockstep/sim_motion_planner.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt::lockstep
@@ -28,6 +29,7 @@ LockstepHost::LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginC
     resources_->add<DeviceStateSource>(std::make_shared<SimDeviceStateSource>(sim_, device_));
   resources_->add<ArmMotion>(std::make_shared<SimArmMotion>(sim_));
   resources_->add<GripperControl>(std::make_shared<SimGripper>(sim_));
+  resources_->add<MotionPlanner>(std::make_shared<SimMotionPlanner>(sim_));
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
 
   runtime_ = std::make_unique<AdaptiveRuntime>(resources_, std::move(catalog), std::move(options.store));

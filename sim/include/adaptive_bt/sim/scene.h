@@ -27,6 +27,8 @@ namespace adaptive_bt::sim
 ///   tags:
 ///     - {id: 3, size_m: 0.04, position: [0.85, 0.06, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}
 ///   basket: {position: [0.4, -0.35, 0.3], size_m: [0.3, 0.2, 0.12]}
+///   obstacles:    # fixed solids the planner avoids (obstacle_spec.h)
+///     - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [0.975, 0, 0.95]}
 ///   faults:
 ///     - {type: effort_spike, start_s: 3.0, duration_s: 0.05, joint: 5, magnitude_nm: 40}
 ///     - {type: base_push, start_s: 5.0, duration_s: 0.5, wrench: [30, 0, 0, 0, 0, 0]}

@@ -12,6 +12,7 @@
 #include "adaptive_bt/sim/compliant_base.h"
 #include "adaptive_bt/sim/estop.h"
 #include "adaptive_bt/sim/grocery_item.h"
+#include "adaptive_bt/sim/obstacle_spec.h"
 #include "adaptive_bt/sim/trajectory_executor.h"
 #include "adaptive_bt/sim/valve.h"
 
@@ -112,6 +113,7 @@ struct SceneConfig
   std::vector<ItemSpec> items;
   std::vector<AprilTagSpec> tags;
   BasketSpec basket;
+  std::vector<ObstacleSpec> obstacles;  ///< fixed solids for the planner (mounts, walls)
   SensorParams sensors;
   std::vector<Fault> faults;
   double dt_s = 0.002;                      ///< the control period (the Z1's 500 Hz)

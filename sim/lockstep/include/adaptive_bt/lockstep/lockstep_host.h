@@ -26,7 +26,7 @@ struct LockstepHostOptions
 
 /// The simulator behind the robot interfaces, in one process and in lockstep (ARCHITECTURE §5):
 /// it builds the simulator from a scene, the lockstep resources (SimJointStateSource,
-/// SimDeviceStateSource, SimArmMotion, SimGripper, an EffortSnapshots board), an adaptive
+/// SimDeviceStateSource, SimArmMotion, SimGripper, SimMotionPlanner, an EffortSnapshots board), an adaptive
 /// runtime over them, and a factory whose trees run on simulated time (SimClock). Each step()
 /// advances the simulator by one control period (2 ms for the Z1) and gives the tree one root
 /// tick (tickOnce()), so a run is deterministic for a scene and seed and needs no ROS master.
