@@ -128,11 +128,12 @@ JointPath JointSpacePlanner::plan(const Eigen::VectorXd& start, const Eigen::Vec
   pdef->setStartAndGoalStates(s0, s1);
 
   auto planner = std::make_shared<og::RRTConnect>(si);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  planner->setProblemDefinition(pdef);
   if (options.range_rad > 0.0)
     planner->setRange(options.range_rad);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
+  // Exact linear search instead of the default GNAT, whose pivots come from an RNG of its own
+  // that no seed reaches. setNearestNeighbors() also sets the planner up.
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
 
   // One evaluation per RRTConnect iteration (its loop tests the condition once per sample).
   int evaluations = 0;

@@ -62,6 +62,9 @@ RobotGeometry z1OnQuadrupedGeometry(const Eigen::Vector3d& arm_mount_m)
     { "link00", "link03" },  { "link00", "link04" },  { "link02", "link03" },  { "link03", "link04" },
     { "link03", "link06" },  { "link04", "link06" },  { "base_body", "link00" }, { "wrist_camera", "link06" },
     { "wrist_camera", "gripper" },
+    // The URDF's cylinders of the shoulder and the flange overlap by 8 mm at q = 0, the Z1's
+    // folded rest pose: a "default" pair, as MoveIt's setup assistant disables them.
+    { "link02", "link06" },
   };
   return g;
 }

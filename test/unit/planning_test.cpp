@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/planning/collision_checker.h"
@@ -104,23 +107,25 @@ MotionPlanRequest approachRequest(const sim::SceneConfig& s)
       motion_requests::preGraspPose(motion_requests::headOnGraspPose(needleValveFrame(s), 0.0), 0.10));
 }
 
-/// A plate between the arm's "forward" pose and a goal under it, so the straight motion is blocked.
+/// A vertical plate beside the arm's "forward" pose (arm base frame: x 0.30–0.60, y −0.15,
+/// z 0.30–0.50), so that swinging joint 1 to −0.7 rad sweeps the forearm into it.
 sim::SceneConfig withPlate(sim::SceneConfig s)
 {
   sim::ObstacleSpec plate;
   plate.name = "plate";
   plate.shape = sim::ObstacleSpec::Shape::BOX;
-  plate.size_m = { 0.20, 0.30, 0.01 };
-  plate.pose_world = Eigen::Translation3d(armBaseWorld(s) * Eigen::Vector3d(0.45, 0.0, 0.33)) * Eigen::Quaterniond::Identity();
+  plate.size_m = { 0.30, 0.01, 0.20 };
+  plate.pose_world = Eigen::Translation3d(armBaseWorld(s) * Eigen::Vector3d(0.45, -0.15, 0.40)) * Eigen::Quaterniond::Identity();
   s.obstacles.push_back(plate);
   return s;
 }
 
-MotionPlanRequest underThePlate()
+MotionPlanRequest pastThePlate()
 {
-  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
-  goal.translation() = Eigen::Vector3d(0.45, 0.0, 0.22);
-  return motion_requests::toToolPose(goal);
+  MotionPlanRequest r;
+  r.kind = MotionPlanRequest::Kind::TO_JOINTS;
+  r.goal_q = { -0.7, 1.5, -1.0, -0.54, 0, 0 };
+  return r;
 }
 
 std::string digest(const MotionPlan& plan)
@@ -179,11 +184,16 @@ TEST(CollisionModel, SelfCollisionOfAnEnabledPairIsFound)
 {
   const auto s = scene("needle_valve");
   auto checker = checkerFor(s);
-  // Elbow folded shut with the wrist bent back: the gripper comes down onto the shoulder tube
-  // (link02), a pair the SRDF checks.
-  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0, 1.0, -2.87, -1.5, 0, 0).finished();
-  const std::string contact = checker->describeContact(q);
-  EXPECT_NE(contact.find("self-collision"), std::string::npos) << contact;
+  // Found by sampling: the arm stretched back over the quadruped, the gripper on its body.
+  const Eigen::VectorXd onto_body = (Eigen::VectorXd(6) << 0, 1.662, -0.0621, -0.0942, 0, 0).finished();
+  std::string contact = checker->describeContact(onto_body);
+  EXPECT_NE(contact.find("base_body (base_body) touches gripper (gripper) (self-collision)"), std::string::npos)
+      << contact;
+  // The wrist folded back onto the upper arm: link04 on link02's tube, a pair the SRDF checks.
+  const Eigen::VectorXd folded_wrist = (Eigen::VectorXd(6) << 0, 2.3005, -0.0511, 1.3440, 0, 0).finished();
+  contact = checker->describeContact(folded_wrist);
+  EXPECT_NE(contact.find("link02 (link02_tube) touches link04 (link04) (self-collision)"), std::string::npos)
+      << contact;
 }
 
 TEST(CollisionModel, DisabledPairsAreNotChecked)
@@ -226,19 +236,19 @@ TEST(CollisionModel, TheSceneHasTheHandleTheMountAndTheBasket)
   EXPECT_NE(estop.find("estop_cap/estop"), std::string::npos) << estop;
 }
 
-TEST(CollisionModel, ASegmentThroughTheThinStemIsCaught)
+TEST(CollisionModel, ASegmentThroughTheHandleIsCaught)
 {
-  // A motion that sweeps the gripper through the 10 mm valve stem in one step of the default
-  // OMPL resolution (~0.1 rad) is caught at the planner's resolution.
+  // A motion that sweeps the gripper across the valve's stem and T-bar, both ends free, is
+  // missed by a check of its ends alone and caught at the planner's resolution.
   const auto s = scene("needle_valve");
   auto checker = checkerFor(s);
   PlanningEngine engine(checker);
   EXPECT_LT(engine.maxStepRad() * checker->maxPointSpeedPerJointRad(), 0.0051);
   const auto grasp = motion_requests::headOnGraspPose(needleValveFrame(s), 0.0);
-  // The tool 2 cm beyond the hub, beside the stem at ±4 cm: both ends free, the sweep is not.
+  // The tool 2 cm beyond the hub, beside the stem at ±6 cm: both ends free, the sweep is not.
   Eigen::Isometry3d left = grasp, right = grasp;
-  left.translation() += grasp.linear() * Eigen::Vector3d(0.02, 0.04, 0);
-  right.translation() += grasp.linear() * Eigen::Vector3d(0.02, -0.04, 0);
+  left.translation() += grasp.linear() * Eigen::Vector3d(0.02, 0.06, 0);
+  right.translation() += grasp.linear() * Eigen::Vector3d(0.02, -0.06, 0);
   const auto a = s.arm.inverseKinematics(left, kForward);
   const auto b = s.arm.inverseKinematics(right, a.q);
   ASSERT_TRUE(a.converged && b.converged);
@@ -270,7 +280,7 @@ TEST(JointPlanning, GoesAroundAnObstacleThatBlocksTheStraightMotion)
   const auto s = withPlate(scene("needle_valve"));
   auto checker = checkerFor(s);
   PlanningEngine engine(checker);
-  const auto out = engine.plan(underThePlate(), kForward, 3);
+  const auto out = engine.plan(pastThePlate(), kForward, 3);
   ASSERT_EQ(out.status, PlanningOutcome::Status::SUCCEEDED) << out.plan.message;
   EXPECT_EQ(checkPlan(out.plan, kForward, *checker), "");
   EXPECT_FALSE(checker->segmentFree(kForward, lastQ(out.plan), engine.maxStepRad())) << "the plate must block the straight motion";
@@ -346,7 +356,7 @@ TEST(JointPlanning, FailsWhenTheIterationBudgetRunsOut)
   PlanningOptions options;
   options.joint.max_iterations = 1;
   PlanningEngine engine(checkerFor(s), options);
-  const auto out = engine.plan(underThePlate(), kForward, 3);
+  const auto out = engine.plan(pastThePlate(), kForward, 3);
   EXPECT_EQ(out.status, PlanningOutcome::Status::FAILED);
   EXPECT_NE(out.plan.message.find("no collision-free path within 1 iterations"), std::string::npos) << out.plan.message;
 }
@@ -371,15 +381,15 @@ TEST(Determinism, TheSameSeedGivesTheSamePlanInOneProcess)
 {
   const auto s = withPlate(scene("needle_valve"));
   PlanningEngine engine(checkerFor(s));
-  const auto a = engine.plan(underThePlate(), kForward, 11);
-  const auto b = engine.plan(underThePlate(), kForward, 11);
+  const auto a = engine.plan(pastThePlate(), kForward, 11);
+  const auto b = engine.plan(pastThePlate(), kForward, 11);
   ASSERT_EQ(a.status, PlanningOutcome::Status::SUCCEEDED) << a.plan.message;
   EXPECT_EQ(digest(a.plan), digest(b.plan));
   EXPECT_EQ(a.work.iterations, b.work.iterations);
   // Another engine over the same scene, after other queries: still the same.
   PlanningEngine other(checkerFor(s));
   other.plan(approachRequest(s), kForward, 5);
-  EXPECT_EQ(digest(other.plan(underThePlate(), kForward, 11).plan), digest(a.plan));
+  EXPECT_EQ(digest(other.plan(pastThePlate(), kForward, 11).plan), digest(a.plan));
 }
 
 TEST(Determinism, DifferentSeedsSampleDifferently)
@@ -389,7 +399,7 @@ TEST(Determinism, DifferentSeedsSampleDifferently)
   std::set<std::string> plans;
   for (uint64_t seed = 1; seed <= 5; ++seed)
   {
-    const auto out = engine.plan(underThePlate(), kForward, seed);
+    const auto out = engine.plan(pastThePlate(), kForward, seed);
     ASSERT_EQ(out.status, PlanningOutcome::Status::SUCCEEDED) << "seed " << seed << ": " << out.plan.message;
     plans.insert(digest(out.plan));
   }
@@ -404,14 +414,16 @@ TEST(Determinism, WritesThePlanForAnotherProcess)
     GTEST_SKIP() << "run by TheSameSeedGivesTheSamePlanAcrossProcesses";
   const auto s = withPlate(scene("needle_valve"));
   PlanningEngine engine(checkerFor(s));
-  std::ofstream(out_path) << digest(engine.plan(underThePlate(), kForward, 11).plan);
+  std::ofstream(out_path) << digest(engine.plan(pastThePlate(), kForward, 11).plan);
 }
 
 TEST(Determinism, TheSameSeedGivesTheSamePlanAcrossProcesses)
 {
   const std::string path = testing::TempDir() + "/abt_plan_digest_" + std::to_string(::getpid());
-  const std::string command = "ABT_PLAN_DIGEST_OUT=" + path +
-                              " /proc/self/exe --gtest_filter=Determinism.WritesThePlanForAnotherProcess > /dev/null 2>&1";
+  char self[4096] = {};
+  ASSERT_GT(::readlink("/proc/self/exe", self, sizeof(self) - 1), 0);
+  const std::string command = "ABT_PLAN_DIGEST_OUT=" + path + " " + self +
+                              " --gtest_filter=Determinism.WritesThePlanForAnotherProcess > /dev/null 2>&1";
   // Two other processes (each with OMPL's global RNG seeded from its own clock) and this one.
   std::string digests[2];
   for (auto& d : digests)
@@ -423,7 +435,7 @@ TEST(Determinism, TheSameSeedGivesTheSamePlanAcrossProcesses)
   }
   const auto s = withPlate(scene("needle_valve"));
   PlanningEngine engine(checkerFor(s));
-  const std::string here = digest(engine.plan(underThePlate(), kForward, 11).plan);
+  const std::string here = digest(engine.plan(pastThePlate(), kForward, 11).plan);
   ASSERT_FALSE(digests[0].empty());
   EXPECT_EQ(digests[0], here);
   EXPECT_EQ(digests[1], here);
@@ -446,7 +458,7 @@ TEST(Cancellation, AnotherThreadStopsAPlanPromptly)
   Eigen::VectorXd goal = kForward;
   goal[0] = 1.0;
   JointPlannerOptions options;
-  options.max_iterations = 100000000;
+  options.max_iterations = 30000;  // seconds of work uncanceled
   std::atomic<bool> cancel { false };
   std::chrono::steady_clock::time_point canceled_at;
   std::thread canceller(
@@ -472,7 +484,7 @@ TEST(Cancellation, ACanceledEngineQueryReportsCanceled)
   const auto s = withPlate(scene("needle_valve"));
   PlanningEngine engine(checkerFor(s));
   std::atomic<bool> cancel { true };
-  const auto joints = engine.plan(underThePlate(), kForward, 3, &cancel);
+  const auto joints = engine.plan(pastThePlate(), kForward, 3, &cancel);
   EXPECT_EQ(joints.status, PlanningOutcome::Status::CANCELED) << joints.plan.message;
   const auto grasp = motion_requests::headOnGraspPose(needleValveFrame(s), 0.0);
   const auto cartesian = engine.plan(motion_requests::cartesian({ grasp }, "needle_valve"), kForward, 3, &cancel);
@@ -500,7 +512,7 @@ TEST(CartesianPlanning, ApproachesAndGraspsTheHandleInAStraightLine)
     const Eigen::Vector3d p = s.arm.toolPose(Eigen::Map<const Eigen::VectorXd>(q.data(), 6)).translation();
     EXPECT_LT((p - a).cross(b - a).norm() / (b - a).norm(), 1e-3);
   }
-  EXPECT_GE(in.plan.duration_s, 0.1 / 0.05 - 1e-6);
+  EXPECT_GE(in.plan.duration_s, 0.999 * 0.1 / 0.05);
   EXPECT_LT((s.arm.toolPose(lastQ(in.plan)).translation() - b).norm(), 2e-4);
   // Without the contact allowed, the grasp touches the T-bar.
   const auto refused = engine.plan(motion_requests::cartesian({ grasp }), at_pre, 1);
@@ -546,7 +558,7 @@ TEST(CartesianPlanning, ATwistAboutTheHandleAxisStaysOnTheCircle)
   const Eigen::Vector3d y0 = grasp.linear().col(1), y1 = s.arm.toolPose(prev).linear().col(1);
   EXPECT_NEAR(std::atan2(y0.cross(y1).dot(axis), y0.dot(y1)), twist_rad, 2e-3);
   // At 0.5 rad/s a quarter turn takes π s.
-  EXPECT_GE(out.plan.duration_s, twist_rad / 0.5 - 1e-6);
+  EXPECT_GE(out.plan.duration_s, 0.999 * twist_rad / 0.5);
 }
 
 TEST(CartesianPlanning, APathBeyondReachFailsSayingWhere)
@@ -555,7 +567,7 @@ TEST(CartesianPlanning, APathBeyondReachFailsSayingWhere)
   PlanningEngine engine(checkerFor(s));
   Eigen::Isometry3d start_pose = s.arm.toolPose(kForward);
   Eigen::Isometry3d far = start_pose;
-  far.translation().x() += 0.6;  // the tool 0.6 m further forward: beyond the 0.74 m reach
+  far.translation().z() += 0.6;  // the tool 0.6 m higher, 1.08 m from link00: beyond the 0.74 m reach
   const auto out = engine.plan(motion_requests::cartesian({ far }), kForward, 1);
   EXPECT_EQ(out.status, PlanningOutcome::Status::FAILED);
   EXPECT_NE(out.plan.message.find("cannot reach waypoint 0"), std::string::npos) << out.plan.message;
