@@ -27,6 +27,7 @@ DEB_PACKAGES := \
   ros-geometry-msgs ros-sensor-msgs ros-rosgraph-msgs libstd-srvs-dev ros-std-srvs python3-std-srvs \
   libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
+  libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   clang libclang-rt-14-dev clang-format util-linux
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
@@ -87,6 +88,7 @@ bench: build
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_engine --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_planning --benchmark_min_time=0.2
 
 # libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
 # build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.
@@ -112,7 +114,7 @@ run: build
 	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml 2>/dev/null
 
 format:
-	find core plugins conditions strategies sim nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+	find core plugins conditions strategies sim planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

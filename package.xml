@@ -32,6 +32,10 @@
   <depend>sqlite3</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <!-- Motion planning (planning/); OMPL's CMake config links these Boost libraries. -->
+  <depend>ompl</depend>
+  <depend>libfcl-dev</depend>
+  <depend>boost</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

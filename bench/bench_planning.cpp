@@ -42,13 +42,11 @@ struct NeedleValveScene
   }
 };
 
-/// From "forward" to 10 cm in front of the needle valve's handle, with the scene's obstacles:
-/// IK of the pre-grasp pose, RRTConnect, shortcutting and timing. A new seed each query.
-void BM_PlanApproach(benchmark::State& state)
+/// Plans `request` from "forward" once per benchmark iteration, each with a new seed; reports
+/// the mean RRTConnect iterations a query used.
+void planFromForwardWithNewSeeds(benchmark::State& state, const PlanningEngine& engine,
+                                 const MotionPlanRequest& request)
 {
-  NeedleValveScene s;
-  PlanningEngine engine(s.checker);
-  const auto request = motion_requests::toToolPose(motion_requests::preGraspPose(s.grasp(), 0.10));
   uint64_t seed = 0;
   int64_t iterations = 0;
   for (auto _ : state)
@@ -61,14 +59,46 @@ void BM_PlanApproach(benchmark::State& state)
   }
   state.counters["rrt_iterations"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
 }
+
+/// From "forward" to 10 cm in front of the needle valve's handle, with the scene's obstacles:
+/// IK of the pre-grasp pose, RRTConnect, shortcutting and timing. A new seed each query.
+void BM_PlanApproach(benchmark::State& state)
+{
+  NeedleValveScene s;
+  PlanningEngine engine(s.checker);
+  const auto request = motion_requests::toToolPose(motion_requests::preGraspPose(s.grasp(), 0.10));
+  planFromForwardWithNewSeeds(state, engine, request);
+}
 BENCHMARK(BM_PlanApproach)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// A swing of joint 1 by −0.7 rad that a vertical plate beside the forearm blocks: RRTConnect
+/// has to go around it. Gives the cost of an iteration for the simulated-time charge.
+void BM_PlanAroundPlate(benchmark::State& state)
+{
+  NeedleValveScene s;
+  sim::ObstacleSpec plate;
+  plate.name = "plate";
+  plate.size_m = { 0.30, 0.01, 0.20 };
+  plate.pose_world =
+      Eigen::Translation3d(s.arm_base_world * Eigen::Vector3d(0.45, -0.15, 0.40)) * Eigen::Quaterniond::Identity();
+  s.scene.obstacles.push_back(plate);
+  s.checker = std::make_shared<CollisionChecker>(s.scene.arm, z1OnQuadrupedGeometry(s.scene.base.arm_mount_m),
+                                                 sceneObjects(s.scene));
+  s.checker->setArmBaseWorld(s.arm_base_world);
+  PlanningEngine engine(s.checker);
+  MotionPlanRequest request;
+  request.goal_q = { -0.7, 1.5, -1.0, -0.54, 0, 0 };
+  planFromForwardWithNewSeeds(state, engine, request);
+}
+BENCHMARK(BM_PlanAroundPlate)->Unit(benchmark::kMillisecond);
 
 /// The straight approach into the grasp, 10 cm at 5 mm samples.
 void BM_PlanGraspCartesian(benchmark::State& state)
 {
   NeedleValveScene s;
   PlanningEngine engine(s.checker);
-  const auto pre = engine.plan(motion_requests::toToolPose(motion_requests::preGraspPose(s.grasp(), 0.10)), kForward, 1);
+  const auto pre =
+      engine.plan(motion_requests::toToolPose(motion_requests::preGraspPose(s.grasp(), 0.10)), kForward, 1);
   const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(pre.plan.positions.back().data(), 6);
   const auto request = motion_requests::cartesian({ s.grasp() }, "needle_valve");
   for (auto _ : state)

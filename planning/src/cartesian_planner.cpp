@@ -37,8 +37,8 @@ CartesianPath CartesianPlanner::plan(const Eigen::VectorXd& start_q, const std::
     const Eigen::Quaterniond r0(from.linear()), r1(to.linear());
     const double length_m = (to.translation() - from.translation()).norm();
     const double angle_rad = r0.angularDistance(r1);
-    const int samples = std::max({ 1, int(std::ceil(length_m / o.position_step_m)),
-                                   int(std::ceil(angle_rad / o.orientation_step_rad)) });
+    const int samples = std::max(
+        { 1, int(std::ceil(length_m / o.position_step_m)), int(std::ceil(angle_rad / o.orientation_step_rad)) });
     for (int s = 1; s <= samples; ++s)
     {
       if (cancel && cancel->load(std::memory_order_relaxed))
@@ -69,9 +69,10 @@ CartesianPath CartesianPlanner::plan(const Eigen::VectorXd& start_q, const std::
       {
         std::ostringstream why;
         why.precision(3);
-        why << "the arm cannot follow the path at " << describePose(k, to, t) << ": " << arm.joints()[size_t(worst)].name
-            << " jumps " << jump << " rad between two samples " << o.position_step_m * 1000
-            << " mm apart (more than " << o.max_joint_jump_rad << " rad: a singularity or a change of arm configuration)";
+        why << "the arm cannot follow the path at " << describePose(k, to, t) << ": "
+            << arm.joints()[size_t(worst)].name << " jumps " << jump << " rad between two samples "
+            << o.position_step_m * 1000 << " mm apart (more than " << o.max_joint_jump_rad
+            << " rad: a singularity or a change of arm configuration)";
         out.message = why.str();
         return out;
       }

@@ -5,41 +5,43 @@
 
 namespace adaptive_bt::planning
 {
-CollisionShape CollisionShape::box(std::string name, const Eigen::Vector3d& size_m, const Eigen::Isometry3d& pose)
+namespace
 {
-  if (!(size_m.minCoeff() > 0.0))
-    throw std::invalid_argument("CollisionShape::box '" + name + "': every edge must be positive");
+CollisionShape shape(std::string name, CollisionShape::Type type, bool dimensions_positive, const char* what,
+                     const Eigen::Isometry3d& pose)
+{
+  if (!dimensions_positive)
+    throw std::invalid_argument("CollisionShape '" + name + "': " + what + " must be positive");
   CollisionShape s;
   s.name = std::move(name);
-  s.type = Type::BOX;
-  s.size_m = size_m;
+  s.type = type;
   s.pose = pose;
+  return s;
+}
+
+}  // namespace
+
+CollisionShape CollisionShape::box(std::string name, const Eigen::Vector3d& size_m, const Eigen::Isometry3d& pose)
+{
+  CollisionShape s = shape(std::move(name), Type::BOX, size_m.minCoeff() > 0.0, "every edge of a box", pose);
+  s.size_m = size_m;
   return s;
 }
 
 CollisionShape CollisionShape::cylinder(std::string name, double radius_m, double length_m,
                                         const Eigen::Isometry3d& pose)
 {
-  if (!(radius_m > 0.0) || !(length_m > 0.0))
-    throw std::invalid_argument("CollisionShape::cylinder '" + name + "': radius and length must be positive");
-  CollisionShape s;
-  s.name = std::move(name);
-  s.type = Type::CYLINDER;
+  CollisionShape s = shape(std::move(name), Type::CYLINDER, radius_m > 0.0 && length_m > 0.0,
+                           "the radius and the length of a cylinder", pose);
   s.radius_m = radius_m;
   s.length_m = length_m;
-  s.pose = pose;
   return s;
 }
 
 CollisionShape CollisionShape::sphere(std::string name, double radius_m, const Eigen::Isometry3d& pose)
 {
-  if (!(radius_m > 0.0))
-    throw std::invalid_argument("CollisionShape::sphere '" + name + "': the radius must be positive");
-  CollisionShape s;
-  s.name = std::move(name);
-  s.type = Type::SPHERE;
+  CollisionShape s = shape(std::move(name), Type::SPHERE, radius_m > 0.0, "the radius of a sphere", pose);
   s.radius_m = radius_m;
-  s.pose = pose;
   return s;
 }
 

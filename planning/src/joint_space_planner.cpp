@@ -50,8 +50,7 @@ std::string outOfLimits(const char* what, const Eigen::VectorXd& q, const Eigen:
   for (Eigen::Index i = 0; i < q.size(); ++i)
     if (!(q[i] >= lower[i] && q[i] <= upper[i]))
       return std::string(what) + " is outside the joint limits: joint " + std::to_string(i + 1) + " = " +
-             std::to_string(q[i]) + " rad, limits [" + std::to_string(lower[i]) + ", " + std::to_string(upper[i]) +
-             "]";
+             std::to_string(q[i]) + " rad, limits [" + std::to_string(lower[i]) + ", " + std::to_string(upper[i]) + "]";
   return "";
 }
 
@@ -102,7 +101,7 @@ JointPath JointSpacePlanner::plan(const Eigen::VectorXd& start, const Eigen::Vec
     return out.message = "the goal is in collision", out;
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(unsigned(n));
-  ob::RealVectorBounds bounds{ unsigned(n) };
+  ob::RealVectorBounds bounds { unsigned(n) };
   for (size_t i = 0; i < n; ++i)
   {
     bounds.setLow(unsigned(i), lower_rad_[Eigen::Index(i)]);

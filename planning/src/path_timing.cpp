@@ -28,9 +28,8 @@ std::vector<double> timeJointPath(const Eigen::VectorXd& start, const std::vecto
   {
     const Eigen::VectorXd& q = waypoints[k];
     if (q.size() != velocity_limit_rad_s.size() || prev.size() != q.size())
-      throw std::invalid_argument("timeJointPath: waypoint " + std::to_string(k) + " has " +
-                                  std::to_string(q.size()) + " joints; the velocity limits " +
-                                  std::to_string(velocity_limit_rad_s.size()));
+      throw std::invalid_argument("timeJointPath: waypoint " + std::to_string(k) + " has " + std::to_string(q.size()) +
+                                  " joints; the velocity limits " + std::to_string(velocity_limit_rad_s.size()));
     double dt = kMinSegmentS;
     for (Eigen::Index i = 0; i < q.size(); ++i)
       dt = std::max(dt, std::abs(q[i] - prev[i]) / (velocity_limit_rad_s[i] * speed_factor));

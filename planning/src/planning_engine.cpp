@@ -46,6 +46,32 @@ std::vector<double> toStd(const Eigen::VectorXd& q)
   return std::vector<double>(q.data(), q.data() + q.size());
 }
 
+/// The outcome of a path that did not come out: canceled, or failed with `message`. False when
+/// the path was solved (and nothing is set).
+bool setUnsolved(PlanningOutcome& out, bool canceled, bool solved, const std::string& message)
+{
+  if (solved && !canceled)
+    return false;
+  out.status = canceled ? PlanningOutcome::Status::CANCELED : PlanningOutcome::Status::FAILED;
+  out.plan.message = message;
+  return true;
+}
+
+/// A solved path from `start` through `waypoints`, timed, as the outcome.
+void setTimedPath(PlanningOutcome& out, const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& waypoints,
+                  const Eigen::VectorXd& velocity_limit_rad_s, double speed_factor,
+                  const std::vector<double>& min_segment_s, std::string message)
+{
+  const auto times = timeJointPath(start, waypoints, velocity_limit_rad_s, speed_factor, min_segment_s);
+  for (const auto& q : waypoints)
+    out.plan.positions.push_back(toStd(q));
+  out.plan.times_from_start_s = times;
+  out.plan.path_length_rad = jointPathLengthRad(start, waypoints);
+  out.plan.duration_s = times.empty() ? 0.0 : times.back();
+  out.plan.message = std::move(message);
+  out.status = PlanningOutcome::Status::SUCCEEDED;
+}
+
 }  // namespace
 
 PlanningEngine::PlanningEngine(std::shared_ptr<CollisionChecker> checker, PlanningOptions options)
@@ -93,8 +119,8 @@ std::string PlanningEngine::validate(const MotionPlanRequest& r) const
   return "unknown request kind";
 }
 
-PlanningOutcome PlanningEngine::plan(const MotionPlanRequest& request, const Eigen::VectorXd& current_q,
-                                     uint64_t seed, const std::atomic<bool>* cancel) const
+PlanningOutcome PlanningEngine::plan(const MotionPlanRequest& request, const Eigen::VectorXd& current_q, uint64_t seed,
+                                     const std::atomic<bool>* cancel) const
 {
   PlanningOutcome out;
   if (auto why = validate(request); !why.empty())
@@ -172,15 +198,8 @@ PlanningOutcome PlanningEngine::planJoints(const MotionPlanRequest& request, con
   const JointPath path = joint_planner_.plan(start, goal, seed, options_.joint, cancel);
   out.work.iterations = path.iterations;
   out.plan.iterations = path.iterations;
-  if (path.canceled)
+  if (setUnsolved(out, path.canceled, path.solved, path.message))
   {
-    out.status = PlanningOutcome::Status::CANCELED;
-    out.plan.message = path.message;
-    return out;
-  }
-  if (!path.solved)
-  {
-    out.plan.message = path.message;
     // Name what touches, for a start or goal in collision.
     if (path.message == "the start is in collision")
       out.plan.message += ": " + checker_->describeContact(start, request.allowed_contact);
@@ -189,15 +208,9 @@ PlanningOutcome PlanningEngine::planJoints(const MotionPlanRequest& request, con
     return out;
   }
   const std::vector<Eigen::VectorXd> after_start(path.waypoints.begin() + 1, path.waypoints.end());
-  const auto times = timeJointPath(start, after_start, velocity_limit_rad_s_, request.speed_factor);
-  for (const auto& q : after_start)
-    out.plan.positions.push_back(toStd(q));
-  out.plan.times_from_start_s = times;
-  out.plan.path_length_rad = jointPathLengthRad(start, after_start);
-  out.plan.duration_s = times.empty() ? 0.0 : times.back();
-  out.plan.message = "RRTConnect: " + std::to_string(path.iterations) + " iterations, " +
-                     std::to_string(after_start.size()) + " segments after shortcutting";
-  out.status = PlanningOutcome::Status::SUCCEEDED;
+  setTimedPath(out, start, after_start, velocity_limit_rad_s_, request.speed_factor, {},
+               "RRTConnect: " + std::to_string(path.iterations) + " iterations, " + std::to_string(after_start.size()) +
+                   " segments after shortcutting");
   return out;
 }
 
@@ -209,32 +222,17 @@ PlanningOutcome PlanningEngine::planCartesian(const MotionPlanRequest& request, 
   const CartesianPath path =
       cartesian.plan(start, request.waypoints, request.allowed_contact, options_.cartesian, cancel);
   out.work.ik_solves = path.ik_solves;
-  if (path.canceled)
-  {
-    out.status = PlanningOutcome::Status::CANCELED;
-    out.plan.message = path.message;
+  if (setUnsolved(out, path.canceled, path.solved, path.message))
     return out;
-  }
-  if (!path.solved)
-  {
-    out.plan.message = path.message;
-    return out;
-  }
   // The tool speeds bound each sample's duration; the joint limits may stretch it further.
   std::vector<double> min_segment_s;
   const double linear = request.linear_speed_m_s * request.speed_factor;
   const double angular = request.angular_speed_rad_s * request.speed_factor;
   for (size_t k = 0; k < path.q.size(); ++k)
     min_segment_s.push_back(std::max(path.segment_length_m[k] / linear, path.segment_angle_rad[k] / angular));
-  const auto times = timeJointPath(start, path.q, velocity_limit_rad_s_, request.speed_factor, min_segment_s);
-  for (const auto& q : path.q)
-    out.plan.positions.push_back(toStd(q));
-  out.plan.times_from_start_s = times;
-  out.plan.path_length_rad = jointPathLengthRad(start, path.q);
-  out.plan.duration_s = times.empty() ? 0.0 : times.back();
-  out.plan.message = "Cartesian: " + std::to_string(path.q.size()) + " samples through " +
-                     std::to_string(request.waypoints.size()) + " waypoints";
-  out.status = PlanningOutcome::Status::SUCCEEDED;
+  setTimedPath(out, start, path.q, velocity_limit_rad_s_, request.speed_factor, min_segment_s,
+               "Cartesian: " + std::to_string(path.q.size()) + " samples through " +
+                   std::to_string(request.waypoints.size()) + " waypoints");
   return out;
 }
 

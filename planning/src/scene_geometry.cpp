@@ -73,7 +73,8 @@ std::vector<SceneObject> sceneObjects(const sim::SceneConfig& scene)
                     name });
   }
   for (const auto& item : scene.items)
-    out.push_back({ CollisionShape::sphere(item.params.name, item.params.width_m / 2, item.pose_world), item.params.name });
+    out.push_back(
+        { CollisionShape::sphere(item.params.name, item.params.width_m / 2, item.pose_world), item.params.name });
   if (scene.basket.present)
   {
     const Eigen::Vector3d& c = scene.basket.position_world;

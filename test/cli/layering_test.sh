@@ -26,6 +26,15 @@ forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIP
 forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/src/runtime
 forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
 forbid "the lockstep host names no shipped plugin and no ROS" "$ROS|$SHIPPED" sim/lockstep
+forbid "the planning library is ROS-free and stands on the API and the simulator's models" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime)/|adaptive_bt/(adaptive_runtime|strategy|condition|plugin_base|plugin_catalog|robot_resources)\.h" planning
+forbid "OMPL and FCL are private to the planning library" "ompl/|fcl/" core sim plugins conditions strategies nodelets tools planning/include sim/lockstep
+only_in() {  # only_in NAME REGEX FILE: of the planning sources, only FILE may include REGEX
+  local name=$1 regex=$2 file=$3 hits
+  hits=$(cd "$SRC" && grep -rlE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($regex)" planning --include='*.h' --include='*.cpp' | grep -v "^$file\$")
+  if [ -n "$hits" ]; then echo "FAIL $name:"; echo "$hits"; failures=$((failures+1)); fi
+}
+only_in "OMPL is included by joint_space_planner.cpp alone" "ompl/" planning/src/joint_space_planner.cpp
+only_in "FCL is included by collision_checker.cpp alone" "fcl/" planning/src/collision_checker.cpp
 forbid "the loader stands on the API" "$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/loader
 
 echo "layering_test: $failures rule(s) broken"

@@ -2,6 +2,7 @@
 // paths, timing, determinism and cancellation.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -11,8 +12,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <unistd.h>
 
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/planning/collision_checker.h"
@@ -84,7 +83,8 @@ std::string checkPlan(const MotionPlan& plan, const Eigen::VectorXd& start, cons
         if (qs[Eigen::Index(i)] < joints[i].lower_rad || qs[Eigen::Index(i)] > joints[i].upper_rad)
           return "waypoint " + std::to_string(k) + ": " + joints[i].name + " outside its limits";
       if (checker.collide(qs, allowed_contact))
-        return "segment to waypoint " + std::to_string(k) + " collides: " + checker.describeContact(qs, allowed_contact);
+        return "segment to waypoint " + std::to_string(k) +
+               " collides: " + checker.describeContact(qs, allowed_contact);
     }
     for (size_t i = 0; i < 6; ++i)
       if (std::fabs(q[Eigen::Index(i)] - prev[Eigen::Index(i)]) / dt > joints[i].velocity_limit_rad_s * (1 + 1e-9))
@@ -115,7 +115,8 @@ sim::SceneConfig withPlate(sim::SceneConfig s)
   plate.name = "plate";
   plate.shape = sim::ObstacleSpec::Shape::BOX;
   plate.size_m = { 0.30, 0.01, 0.20 };
-  plate.pose_world = Eigen::Translation3d(armBaseWorld(s) * Eigen::Vector3d(0.45, -0.15, 0.40)) * Eigen::Quaterniond::Identity();
+  plate.pose_world =
+      Eigen::Translation3d(armBaseWorld(s) * Eigen::Vector3d(0.45, -0.15, 0.40)) * Eigen::Quaterniond::Identity();
   s.obstacles.push_back(plate);
   return s;
 }
@@ -202,7 +203,8 @@ TEST(CollisionModel, DisabledPairsAreNotChecked)
   const auto arm = sim::ArmModel::z1();
   RobotGeometry g;
   g.bodies.push_back({ "a", -1, { CollisionShape::box("a", { 2, 2, 2 }, Eigen::Isometry3d::Identity()) }, false });
-  g.bodies.push_back({ "b", 5, { CollisionShape::box("b", { 0.05, 0.05, 0.05 }, Eigen::Isometry3d::Identity()) }, false });
+  g.bodies.push_back(
+      { "b", 5, { CollisionShape::box("b", { 0.05, 0.05, 0.05 }, Eigen::Isometry3d::Identity()) }, false });
   EXPECT_TRUE(CollisionChecker(arm, g, {}).collide(kForward));
   g.disabled_pairs.push_back({ "b", "a" });
   EXPECT_FALSE(CollisionChecker(arm, g, {}).collide(kForward));
@@ -283,7 +285,8 @@ TEST(JointPlanning, GoesAroundAnObstacleThatBlocksTheStraightMotion)
   const auto out = engine.plan(pastThePlate(), kForward, 3);
   ASSERT_EQ(out.status, PlanningOutcome::Status::SUCCEEDED) << out.plan.message;
   EXPECT_EQ(checkPlan(out.plan, kForward, *checker), "");
-  EXPECT_FALSE(checker->segmentFree(kForward, lastQ(out.plan), engine.maxStepRad())) << "the plate must block the straight motion";
+  EXPECT_FALSE(checker->segmentFree(kForward, lastQ(out.plan), engine.maxStepRad()))
+      << "the plate must block the straight motion";
   EXPECT_GT(out.plan.positions.size(), 1u);
 }
 

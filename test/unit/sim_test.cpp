@@ -573,3 +573,36 @@ TEST(Scene, LoadsTheShippedSceneAndRejectsBadKeys)
   std::ofstream(bad) << "faults:\n  - {type: gremlins}\n";
   EXPECT_THROW(loadScene(bad), std::runtime_error);
 }
+
+TEST(Scene, ReadsObstaclesForThePlannerAndRejectsBadOnes)
+{
+  const std::string dir = std::string(ABT_SOURCE_DIR) + "/config";
+  const SceneConfig c = loadScene(dir + "/scenes/needle_valve.yaml");
+  ASSERT_EQ(c.obstacles.size(), 3u);
+  EXPECT_EQ(c.obstacles[0].name, "needle_valve_stem");
+  EXPECT_EQ(c.obstacles[0].shape, ObstacleSpec::Shape::CYLINDER);
+  // rpy (0, π/2, 0) turns the cylinder's axis (z) onto world x, the valve's axis.
+  EXPECT_TRUE((c.obstacles[0].pose_world.linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-4));
+  EXPECT_EQ(c.obstacles[2].name, "wall");
+  EXPECT_TRUE(c.obstacles[2].size_m.isApprox(Eigen::Vector3d(0.05, 1.2, 1.2)));
+
+  const std::string bad = ::testing::TempDir() + "/bad_obstacles.yaml";
+  auto error = [&](const std::string& obstacle)
+  {
+    std::ofstream(bad) << "obstacles:\n  - " << obstacle << "\n";
+    try
+    {
+      loadScene(bad);
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("{name: w, shape: cone}"), HasSubstr("obstacles[0]: 'shape' must be box, cylinder or sphere"));
+  EXPECT_THAT(error("{shape: box, size_m: [1, 1, 1]}"), HasSubstr("obstacles[0]: 'name' is missing"));
+  EXPECT_THAT(error("{name: w, shape: box, size_m: [1, 0, 1]}"), HasSubstr("3 positive edge lengths"));
+  EXPECT_THAT(error("{name: w, shape: sphere}"), HasSubstr("'radius_m' must be a positive number"));
+  EXPECT_THAT(error("{name: w, shape: sphere, radius_m: 0.1, colour: red}"), HasSubstr("unknown key 'colour'"));
+}

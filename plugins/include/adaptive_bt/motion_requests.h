@@ -24,7 +24,8 @@ inline Eigen::Isometry3d headOnGraspPose(const Eigen::Isometry3d& device_pose_ba
 {
   const Eigen::Matrix3d r = device_pose_base.linear();
   const Eigen::Vector3d approach = -r.col(2);
-  const Eigen::Vector3d bar = r * Eigen::AngleAxisd(handle_angle_rad, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d bar =
+      r * Eigen::AngleAxisd(handle_angle_rad, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX();
   Eigen::Matrix3d tool;
   tool.col(0) = approach;
   tool.col(1) = bar;

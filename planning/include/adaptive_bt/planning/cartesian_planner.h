@@ -28,9 +28,9 @@ struct CartesianPath
 {
   bool solved = false;
   bool canceled = false;
-  std::vector<Eigen::VectorXd> q;      ///< one per sample, after the start
-  std::vector<double> segment_length_m;  ///< tool travel to each sample
-  std::vector<double> segment_angle_rad; ///< tool rotation to each sample
+  std::vector<Eigen::VectorXd> q;         ///< one per sample, after the start
+  std::vector<double> segment_length_m;   ///< tool travel to each sample
+  std::vector<double> segment_angle_rad;  ///< tool rotation to each sample
   int ik_solves = 0;
   std::string message;  ///< why and where it failed
 };
