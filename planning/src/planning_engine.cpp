@@ -46,6 +46,13 @@ std::vector<double> toStd(const Eigen::VectorXd& q)
   return std::vector<double>(q.data(), q.data() + q.size());
 }
 
+std::shared_ptr<CollisionChecker> required(std::shared_ptr<CollisionChecker> checker)
+{
+  if (!checker)
+    throw std::invalid_argument("PlanningEngine: no collision checker");
+  return checker;
+}
+
 /// The outcome of a path that did not come out: canceled, or failed with `message`. False when
 /// the path was solved (and nothing is set).
 bool setUnsolved(PlanningOutcome& out, bool canceled, bool solved, const std::string& message)
@@ -75,13 +82,11 @@ void setTimedPath(PlanningOutcome& out, const Eigen::VectorXd& start, const std:
 }  // namespace
 
 PlanningEngine::PlanningEngine(std::shared_ptr<CollisionChecker> checker, PlanningOptions options)
-    : checker_(std::move(checker)),
+    : checker_(required(std::move(checker))),
       options_(options),
       joint_planner_(limits(checker_->arm(), false), limits(checker_->arm(), true),
                      [this](const Eigen::VectorXd& q) { return !checker_->collide(q, allowed_contact_); })
 {
-  if (!checker_)
-    throw std::invalid_argument("PlanningEngine: no collision checker");
   if (!(options_.max_tool_step_m > 0.0))
     throw std::invalid_argument("PlanningEngine: max_tool_step_m must be positive");
   if (!(options_.joint.max_step_rad > 0.0))
