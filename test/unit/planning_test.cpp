@@ -577,6 +577,23 @@ TEST(CartesianPlanning, APathBeyondReachFailsSayingWhere)
   EXPECT_NE(out.plan.message.find("% of the way there"), std::string::npos) << out.plan.message;
 }
 
+TEST(CartesianPlanning, ATwistPastTheWristLimitFailsSayingWhere)
+{
+  const auto s = scene("needle_valve");
+  PlanningEngine engine(checkerFor(s));
+  const Eigen::Isometry3d device = needleValveFrame(s);
+  const auto grasp = motion_requests::headOnGraspPose(device, 0.0);
+  const auto ik = s.arm.inverseKinematics(grasp, kForward);
+  ASSERT_TRUE(ik.converged);
+  // A full turn about the hub: joint 6 spans ±160°, so the wrist runs out part of the way.
+  const auto waypoints = motion_requests::twistWaypoints(grasp, device.translation(), device.linear().col(2), 2 * M_PI);
+  const auto out = engine.plan(motion_requests::cartesian(waypoints, "needle_valve"), ik.q, 1);
+  EXPECT_EQ(out.status, PlanningOutcome::Status::FAILED);
+  EXPECT_NE(out.plan.message.find("the arm cannot"), std::string::npos) << out.plan.message;
+  EXPECT_NE(out.plan.message.find("waypoint "), std::string::npos) << out.plan.message;
+  EXPECT_TRUE(out.plan.positions.empty());
+}
+
 TEST(CartesianPlanning, RetractAndPushHelpersMoveAlongTheToolAxis)
 {
   const Eigen::Isometry3d grasp = motion_requests::headOnGraspPose(Eigen::Isometry3d::Identity(), 0.3);
