@@ -39,6 +39,9 @@ struct CollisionChecker::Impl
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  ///< in its frame (robot) or the world (scene)
     Eigen::Isometry3d now = Eigen::Isometry3d::Identity();    ///< in the arm's base frame
     double bound_m = 0.0;
+    /// A box's half edges (zero for other shapes): a box is pre-tested against the other
+    /// shape's bounding sphere exactly, not through its own (a wall's is a metre wide).
+    Eigen::Vector3d box_half_m = Eigen::Vector3d::Zero();
     int frame = -1;
     size_t body = 0;  ///< robot: index into RobotGeometry::bodies; scene: into the scene objects
     bool posed = false;
@@ -56,15 +59,29 @@ struct CollisionChecker::Impl
     p.local = s.pose;
     p.now = s.pose;
     p.bound_m = s.boundingRadiusM();
+    if (s.type == CollisionShape::Type::BOX)
+      p.box_half_m = s.size_m / 2;
     p.frame = frame;
     p.body = body;
     return p;
+  }
+
+  /// Whether the bounding sphere of `other` reaches `box`.
+  static bool sphereReachesBox(const Posed& box, const Posed& other)
+  {
+    const Eigen::Vector3d c = box.now.inverse() * other.now.translation();
+    const Eigen::Vector3d outside = (c.cwiseAbs() - box.box_half_m).cwiseMax(0.0);
+    return outside.squaredNorm() <= other.bound_m * other.bound_m;
   }
 
   bool touch(Posed& a, Posed& b) const
   {
     const double reach = a.bound_m + b.bound_m;
     if ((a.now.translation() - b.now.translation()).squaredNorm() > reach * reach)
+      return false;
+    // The larger of two boxes, or the one box, against the other's sphere.
+    const bool a_box = a.box_half_m.x() > 0.0, b_box = b.box_half_m.x() > 0.0;
+    if ((a_box && (!b_box || a.bound_m >= b.bound_m)) ? !sphereReachesBox(a, b) : (b_box && !sphereReachesBox(b, a)))
       return false;
     for (Posed* p : { &a, &b })
       if (!p->posed)
