@@ -15,9 +15,9 @@ namespace adaptive_bt::planning
 /// its motion checks, one IK solve with its collision checks.
 struct PlanningCharge
 {
-  double fixed_s = 0.005;
-  double per_iteration_s = 0.001;
-  double per_ik_solve_s = 0.00005;
+  double fixed_s = 0.003;
+  double per_iteration_s = 0.0005;
+  double per_ik_solve_s = 0.00002;
 
   double chargeS(const PlanningWork& work) const
   {
