@@ -28,6 +28,7 @@ DEB_PACKAGES := \
   libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
   libapriltag-dev libopencv-core-dev libopencv-imgproc-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
+  libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   clang libclang-rt-14-dev clang-format util-linux
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
@@ -89,6 +90,7 @@ bench: build
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_perception --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_planning --benchmark_min_time=0.2
 
 # libFuzzer on the XML loader, the script parser and adaptive tasks, FUZZ_SECONDS each.
 # Undefined behaviour stops the run like a crash (-fno-sanitize-recover), so it leaves an
@@ -117,6 +119,7 @@ run: build
 
 format:
 	find core plugins conditions strategies sim perception nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+	find core plugins conditions strategies sim planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

@@ -36,6 +36,10 @@
        core and imgproc parts of OpenCV (libopencv-core-dev, libopencv-imgproc-dev). -->
   <depend>apriltag</depend>
   <depend>libopencv-dev</depend>
+  <!-- Motion planning (planning/); OMPL's CMake config links these Boost libraries. -->
+  <depend>ompl</depend>
+  <depend>libfcl-dev</depend>
+  <depend>boost</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -12,6 +12,7 @@
 #include "adaptive_bt/sim/compliant_base.h"
 #include "adaptive_bt/sim/estop.h"
 #include "adaptive_bt/sim/grocery_item.h"
+#include "adaptive_bt/sim/obstacle_spec.h"
 #include "adaptive_bt/sim/trajectory_executor.h"
 #include "adaptive_bt/sim/valve.h"
 #include "adaptive_bt/sim/wrist_camera_params.h"
@@ -114,6 +115,7 @@ struct SceneConfig
   std::vector<ItemSpec> items;
   std::vector<AprilTagSpec> tags;
   BasketSpec basket;
+  std::vector<ObstacleSpec> obstacles;  ///< fixed solids for the planner (mounts, walls)
   SensorParams sensors;
   WristCameraParams camera;
   std::vector<Fault> faults;
