@@ -27,8 +27,8 @@
   <depend>tf2_eigen</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
-  <build_depend>tinyxml2</build_depend>
-  <exec_depend>tinyxml2</exec_depend>
+  <!-- tinyxml2: the reference the engine's own XML reader is tested against (tests only). -->
+  <test_depend>tinyxml2</test_depend>
   <depend>sqlite3</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

@@ -147,8 +147,6 @@ void SequenceWithMemoryNode::halt()
 NodeStatus ReactiveSequenceNode::tick()
 {
   bool all_skipped = true;
-  if (status() == NodeStatus::IDLE)
-    running_child_ = -1;
   setStatus(NodeStatus::RUNNING);
 
   const size_t n = children_nodes_.size();
@@ -162,8 +160,6 @@ NodeStatus ReactiveSequenceNode::tick()
         for (size_t i = 0; i < n; ++i)
           if (i != index)
             haltChild(i);
-        if (running_child_ == -1)
-          running_child_ = int(index);
         return NodeStatus::RUNNING;
       case NodeStatus::FAILURE:
         resetChildren();
@@ -179,12 +175,6 @@ NodeStatus ReactiveSequenceNode::tick()
   }
   resetChildren();
   return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
-}
-
-void ReactiveSequenceNode::halt()
-{
-  running_child_ = -1;
-  ControlNode::halt();
 }
 
 //------------------------------------------------------------------------------ FallbackNode
@@ -245,8 +235,6 @@ void FallbackNode::halt()
 NodeStatus ReactiveFallbackNode::tick()
 {
   bool all_skipped = true;
-  if (status() == NodeStatus::IDLE)
-    running_child_ = -1;
   setStatus(NodeStatus::RUNNING);
 
   const size_t n = children_nodes_.size();
@@ -260,8 +248,6 @@ NodeStatus ReactiveFallbackNode::tick()
         for (size_t i = 0; i < n; ++i)
           if (i != index)
             haltChild(i);
-        if (running_child_ == -1)
-          running_child_ = int(index);
         return NodeStatus::RUNNING;
       case NodeStatus::FAILURE:
         break;
@@ -277,12 +263,6 @@ NodeStatus ReactiveFallbackNode::tick()
   }
   resetChildren();
   return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
-}
-
-void ReactiveFallbackNode::halt()
-{
-  running_child_ = -1;
-  ControlNode::halt();
 }
 
 //------------------------------------------------------------------------------ ParallelNode

@@ -293,6 +293,25 @@ public:
 
   const NodeFactory& factory() const override { return f_; }
 
+  void onLoadFailed(std::function<void()> undo) override { undos_.push_back(std::move(undo)); }
+
+  /// The load failed: take back what the expanders made visible outside the document.
+  void undoExpansions() noexcept
+  {
+    for (auto it = undos_.rbegin(); it != undos_.rend(); ++it)
+    {
+      try
+      {
+        (*it)();
+      }
+      catch (...)
+      {
+        // The load's own error is the one reported; an undo that fails cannot do better.
+      }
+    }
+    undos_.clear();
+  }
+
   void addTrees(const std::string& xml, const std::string& file_name) override
   {
     XmlElement root = parseXml(xml, file_name);
@@ -954,6 +973,7 @@ private:
   std::set<const NodeManifest*> seen_manifests_;
   std::vector<std::string> pending_trees_;
   std::map<std::string, std::string> added_raw_;
+  std::vector<std::function<void()>> undos_;
 };
 
 NodeFactory::Library NodeFactory::loadDocument(const std::string& xml, const std::string& file_name) const
@@ -964,8 +984,16 @@ NodeFactory::Library NodeFactory::loadDocument(const std::string& xml, const std
   TreeBuilder builder(*this, lib);
   LoadState state;
   state.top_file = file_name;
-  builder.loadText(xml, file_name, state, true);
-  builder.expandAndValidate(state.new_trees);
+  try
+  {
+    builder.loadText(xml, file_name, state, true);
+    builder.expandAndValidate(state.new_trees);
+  }
+  catch (...)
+  {
+    builder.undoExpansions();
+    throw;
+  }
   return lib;
 }
 

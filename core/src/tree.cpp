@@ -81,7 +81,13 @@ NodeStatus Tree::tickRootNode()
 
 void Tree::reportSpentWakeUpBudget() const
 {
-  if (!log_sink_)
+  const TreeNode* requester = context_->wake_up_requester;
+  budget_spent_in_a_row_ = requester == budget_warned_node_ ? budget_spent_in_a_row_ + 1 : 1;
+  budget_warned_node_ = requester;
+  size_t power_of_ten = 1;
+  while (power_of_ten < budget_spent_in_a_row_)
+    power_of_ten *= 10;
+  if (!log_sink_ || power_of_ten != budget_spent_in_a_row_)
     return;
   std::string who = "no node";
   if (const TreeNode* node = context_->wake_up_requester)
@@ -95,7 +101,10 @@ void Tree::reportSpentWakeUpBudget() const
                 " immediate re-ticks is spent and " + who +
                 " still asks to be ticked again; returning RUNNING, the next tickOnce() continues. A loop whose "
                 "child completes at once never yields (e.g. Repeat num_cycles=\"-1\" over a synchronous action); "
-                "if the tree is meant to loop this long in one tick, raise Tree::setWakeUpBudget()");
+                "if the tree is meant to loop this long in one tick, raise Tree::setWakeUpBudget()" +
+                (budget_spent_in_a_row_ > 1 ? " (" + std::to_string(budget_spent_in_a_row_) +
+                                                  " tickOnce() calls in a row; repeated at 10, 100, ...)"
+                                            : std::string()));
 }
 
 void Tree::haltTree()

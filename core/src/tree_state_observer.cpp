@@ -2,7 +2,7 @@
 
 namespace adaptive_bt
 {
-TreeStateObserver::TreeStateObserver(Tree& tree) : tree_(tree)
+TreeStateObserver::TreeStateObserver(Tree& tree) : context_(tree.context_.get())
 {
   uint16_t max_uid = 0;
   tree.applyVisitor(
@@ -12,19 +12,26 @@ TreeStateObserver::TreeStateObserver(Tree& tree) : tree_(tree)
         max_uid = std::max(max_uid, n.UID());
       });
   last_.assign(size_t(max_uid) + 1, NodeStatus::IDLE);
-  tree_.setStatusObserver(this);
+  context_->observer = this;
 }
 
 TreeStateObserver::~TreeStateObserver()
 {
-  tree_.setStatusObserver(nullptr);
+  // Give the slot back only if it is still ours (someone may have attached since).
+  if (context_->observer == this)
+    context_->observer = nullptr;
 }
 
-void TreeStateObserver::onStatusChange(const TreeNode& node, NodeStatus, NodeStatus current)
+void TreeStateObserver::onStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus current)
 {
-  // IDLE is the parent resetting a completed child: keep what it returned.
-  if (current != NodeStatus::IDLE && node.UID() < last_.size())
+  if (node.UID() >= last_.size())
+    return;
+  // IDLE after SUCCESS or FAILURE is the parent resetting a completed child: keep what it
+  // returned. IDLE after RUNNING is a halt: the node is not running any more.
+  if (current != NodeStatus::IDLE)
     last_[node.UID()] = current;
+  else if (previous == NodeStatus::RUNNING)
+    last_[node.UID()] = NodeStatus::IDLE;
 }
 
 std::vector<TreeStateObserver::NodeState> TreeStateObserver::takeSnapshot()

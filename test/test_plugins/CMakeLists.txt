@@ -5,10 +5,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 # Built against adaptive_bt's devel (or install) space exactly as an integrator's package is.
 find_package(catkin REQUIRED COMPONENTS adaptive_bt pluginlib roscpp std_srvs)
-# adaptive_bt/hardware.h uses Eigen, which adaptive_bt's catkin_package does not pass on.
-find_package(Eigen3 REQUIRED)
 catkin_package()
 include_directories(${catkin_INCLUDE_DIRS})
 
 add_library(adaptive_bt_test_plugins src/counter_nodes.cpp src/scripted_strategy.cpp src/scripted_hardware.cpp)
-target_link_libraries(adaptive_bt_test_plugins ${catkin_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(adaptive_bt_test_plugins ${catkin_LIBRARIES})

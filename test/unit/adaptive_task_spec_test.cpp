@@ -215,6 +215,8 @@ TEST(AdaptiveTaskValidation, ReportsEveryProblemAtOnce)
                   HasSubstr("state_window must be 's_L;s_U' with s_L <= s_U, found 1;-1"),
                   HasSubstr("names no selector"), HasSubstr("task.xml:4: strategy 'low' is listed twice"),
                   HasSubstr("task.xml:3: strategy 'low' already exists with other parameters (speed=2)"),
+                  // With a type and no parameters the element means the defaults, not speed=2.
+                  HasSubstr("task.xml:4: strategy 'low' already exists with other parameters (speed=2)"),
                   HasSubstr("task.xml:5: <Strategy name=\"mystery\"> names no existing strategy instance and has no "
                             "type attribute"),
                   HasSubstr("task.xml:6: no adaptive_bt::Strategy plugin named 'pkg/Twst'; known: "),
@@ -322,16 +324,29 @@ std::string taskDocument(const std::string& second_strategy_params)
       </AdaptiveTask></BehaviorTree></root>)";
 }
 
+/// The shipped plugins and NodeStrategy, a runtime installed into a factory.
+struct NodeStrategyRig
+{
+  std::shared_ptr<PluginCatalog> catalog = makeCatalog();
+  AdaptiveRuntime runtime { nullptr, catalog, nullptr };
+  NodeFactory factory;
+  NodeStrategyRig() { runtime.install(factory); }
+  static std::shared_ptr<PluginCatalog> makeCatalog()
+  {
+    auto c = std::make_shared<PluginCatalog>();
+    addShippedPlugins(*c);
+    c->add<Strategy, NodeStrategy>("test/NodeStrategy");
+    return c;
+  }
+};
+
 }  // namespace
 
 TEST(AdaptiveTaskInstantiation, AFailedLoadLeavesNothingSoACorrectedReloadWorks)
 {
-  auto catalog = std::make_shared<PluginCatalog>();
-  addShippedPlugins(*catalog);
-  catalog->add<Strategy, NodeStrategy>("test/NodeStrategy");
-  AdaptiveRuntime runtime(nullptr, catalog, nullptr);
-  NodeFactory factory;
-  runtime.install(factory);
+  NodeStrategyRig rig;
+  AdaptiveRuntime& runtime = rig.runtime;
+  NodeFactory& factory = rig.factory;
 
   try
   {
@@ -353,14 +368,43 @@ TEST(AdaptiveTaskInstantiation, AFailedLoadLeavesNothingSoACorrectedReloadWorks)
   EXPECT_THAT(runtime.taskNames(), ElementsAre("t"));
 }
 
+TEST(AdaptiveTaskInstantiation, ATaskOfADocumentThatFailsLaterIsTakenBack)
+{
+  NodeStrategyRig rig;
+  AdaptiveRuntime& runtime = rig.runtime;
+  NodeFactory& factory = rig.factory;
+  // The task itself is fine; the element after it is not, so the document fails after the
+  // task's expander returned.
+  auto document = [](const std::string& first_params, const std::string& after_task)
+  {
+    return R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><Sequence><AdaptiveTask name="t">
+      <Selector name="sel" type="adaptive_bt/FixedOrderSelector"/>
+      <Strategy name="first" type="test/NodeStrategy" )" +
+           first_params + R"(/>
+      </AdaptiveTask>)" +
+           after_task + R"(</Sequence></BehaviorTree></root>)";
+  };
+  EXPECT_THROW(factory.createTreeFromText(document("", "<NoSuchNode/>"), nullptr, "task.xml"), LoadError);
+  EXPECT_TRUE(runtime.taskNames().empty()) << "the failed document's task is still defined";
+  EXPECT_FALSE(factory.isRegistered("first.Act")) << "its strategy's node type is still registered";
+
+  // Corrected, and with another parameter for the strategy: a redefinition would be refused
+  // ("already exists with other parameters") had the failed load left its instance behind.
+  Tree tree = factory.createTreeFromText(document("fail=\"false\"", "<AlwaysSuccess/>"), nullptr, "task.xml");
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), NodeStatus::SUCCESS);
+  EXPECT_THAT(runtime.taskNames(), ElementsAre("t"));
+
+  // A failed reload of a task that is defined keeps the definition it had.
+  EXPECT_THROW(factory.createTreeFromText(document("fail=\"false\"", "<NoSuchNode/>"), nullptr, "task.xml"), LoadError);
+  EXPECT_THAT(runtime.taskNames(), ElementsAre("t"));
+  EXPECT_TRUE(factory.isRegistered("first.Act"));
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), NodeStatus::SUCCESS);
+}
+
 TEST(AdaptiveTaskInstantiation, EveryPluginProblemOfATaskIsReportedTogether)
 {
-  auto catalog = std::make_shared<PluginCatalog>();
-  addShippedPlugins(*catalog);
-  catalog->add<Strategy, NodeStrategy>("test/NodeStrategy");
-  AdaptiveRuntime runtime(nullptr, catalog, nullptr);
-  NodeFactory factory;
-  runtime.install(factory);
+  NodeStrategyRig rig;
+  NodeFactory& factory = rig.factory;
   const std::string xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><AdaptiveTask name="t">
       <Selector name="sel" type="adaptive_bt/FixedOrderSelector" ordr="a"/>
       <Strategy name="a" type="test/NodeStrategy" fail="true"/>

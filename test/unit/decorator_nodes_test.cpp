@@ -200,7 +200,12 @@ TEST(WakeUpBudget, RepeatForeverOverASynchronousChildReturnsRunningAndNamesTheNo
             "Tree::setWakeUpBudget()");
   // The next tickOnce() goes on repeating, and is bounded the same way.
   EXPECT_EQ(r.run("T"), lines({ ("tick 2 -> RUNNING | " + events).c_str() }));
-  EXPECT_EQ(r.log.size(), 2u);
+  // Said again at 10, 100, ... spent budgets in a row, not at every tick.
+  EXPECT_EQ(r.log.size(), 1u);
+  for (int tick = 3; tick <= 10; ++tick)
+    r.run("T");
+  ASSERT_EQ(r.log.size(), 2u);
+  EXPECT_NE(r.log[1].find("(10 tickOnce() calls in a row; repeated at 10, 100, ...)"), std::string::npos) << r.log[1];
 }
 
 TEST(WakeUpBudget, RetryForeverOverASynchronousChildContinuesInTheNextTickOnce)

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/core/test_leaves.h"
 
@@ -57,4 +59,50 @@ TEST(TreeStateObserver, DetachesWhenDestroyed)
     TreeStateObserver observer(tree);
   }
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);  // no dangling observer
+}
+
+TEST(TreeStateObserver, ANodeHaltedSinceTheLastSnapshotIsNotShownRunning)
+{
+  NodeFactory factory;
+  registerTestLeaves(factory, nullptr);
+  Tree tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><TestAction name="long" script="R,R,R"/></BehaviorTree></root>)");
+  TreeStateObserver observer(tree);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(statusOf(observer.takeSnapshot(), "long"), NodeStatus::IDLE);
+}
+
+TEST(TreeStateObserver, FollowsTheTreeWhenItIsMoved)
+{
+  NodeFactory factory;
+  registerTestLeaves(factory, nullptr);
+  Tree first = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><TestAction name="a" script="R,S"/></BehaviorTree></root>)");
+  auto observer = std::make_unique<TreeStateObserver>(first);
+  Tree moved = std::move(first);
+  EXPECT_EQ(moved.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(statusOf(observer->takeSnapshot(), "a"), NodeStatus::RUNNING);
+  observer.reset();  // detaches from the moved tree's context, not the moved-from Tree
+  EXPECT_EQ(moved.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST(TreeStateObserver, LeavesTheSlotToAnObserverAttachedAfterIt)
+{
+  struct Counter : StatusObserver
+  {
+    int changes = 0;
+    void onStatusChange(const TreeNode&, NodeStatus, NodeStatus) override { ++changes; }
+  };
+  NodeFactory factory;
+  registerTestLeaves(factory, nullptr);
+  Tree tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><TestAction name="a" script="S"/></BehaviorTree></root>)");
+  Counter counter;
+  {
+    TreeStateObserver observer(tree);
+    tree.setStatusObserver(&counter);
+  }
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_GT(counter.changes, 0) << "the observer's destructor detached an observer it did not attach";
 }

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 #include <vector>
 
@@ -26,7 +27,12 @@ public:
   template <typename Base, typename Derived>
   void add(const std::string& lookup_name)
   {
-    creators_[key<Base>()][lookup_name] = [] { return std::shared_ptr<void>(std::make_shared<Derived>()); };
+    static_assert(std::is_base_of_v<Base, Derived>, "PluginCatalog::add<Base, Derived>: Derived must derive from Base");
+    // Converted to Base before the type is erased: create() casts the void pointer back to
+    // Base, which is only right for a pointer to the Base subobject (not so under multiple
+    // inheritance if Derived's pointer were erased).
+    creators_[key<Base>()][lookup_name] = []
+    { return std::shared_ptr<void>(std::shared_ptr<Base>(std::make_shared<Derived>())); };
   }
 
   template <typename Base>

@@ -27,6 +27,23 @@ struct PluginLoader::Impl
     return *slot;
   }
 
+  /// An instance of `name` that keeps its class loader (and so its shared library) alive: the
+  /// instance is destroyed first, then the loader it came from, however long it outlives the
+  /// PluginLoader.
+  template <typename T>
+  static std::shared_ptr<void> create(std::shared_ptr<pluginlib::ClassLoader<T>>& slot, const std::string& base,
+                                      const std::string& name, Impl& impl)
+  {
+    impl.loader(slot, base);
+    using Holder = std::pair<std::shared_ptr<pluginlib::ClassLoader<T>>, std::shared_ptr<T>>;
+    auto holder = std::make_shared<Holder>(slot, nullptr);
+    holder->second = slot->createSharedInstance(name);
+    if (!holder->second)
+      return nullptr;
+    // Aliasing: points at the instance, owns the pair (the pair destroys .second before .first).
+    return std::shared_ptr<T>(holder, holder->second.get());
+  }
+
   pluginlib::ClassLoader<NodeLibrary>& nodeLoader()
   {
     if (!node_libraries)
@@ -35,7 +52,7 @@ struct PluginLoader::Impl
   }
 };
 
-PluginLoader::PluginLoader() : impl_(std::make_unique<Impl>()) {}
+PluginLoader::PluginLoader() : impl_(std::make_shared<Impl>()) {}
 
 PluginLoader::~PluginLoader() = default;
 
@@ -53,18 +70,19 @@ std::vector<std::string> PluginLoader::declaredNodeLibraries() const
 
 void PluginLoader::installInto(PluginCatalog& catalog)
 {
-  Impl* impl = impl_.get();
+  // The catalog may outlive this loader (a runtime keeps it): it shares the loaders.
+  std::shared_ptr<Impl> impl = impl_;
   catalog.setFallback(
       [impl](const std::string& base, const std::string& name) -> std::shared_ptr<void>
       {
         if (base == "adaptive_bt::Strategy")
-          return impl->loader(impl->strategies, base).createSharedInstance(name);
+          return Impl::create(impl->strategies, base, name, *impl);
         if (base == "adaptive_bt::Condition")
-          return impl->loader(impl->conditions, base).createSharedInstance(name);
+          return Impl::create(impl->conditions, base, name, *impl);
         if (base == "adaptive_bt::StrategySelector")
-          return impl->loader(impl->selectors, base).createSharedInstance(name);
+          return Impl::create(impl->selectors, base, name, *impl);
         if (base == "adaptive_bt::TaskStateEstimator")
-          return impl->loader(impl->estimators, base).createSharedInstance(name);
+          return Impl::create(impl->estimators, base, name, *impl);
         return nullptr;
       },
       [impl](const std::string& base) -> std::vector<std::string>

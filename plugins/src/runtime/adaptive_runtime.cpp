@@ -108,8 +108,7 @@ struct AdaptiveRuntime::Impl : public PluginDirectory
     if (!plugin)
       throw LogicError(std::string("add ") + toStr(runtime::kindOf<T>()) + " '" + name + "': null plugin");
     if (instances.find<T>(name))
-      throw LogicError(std::string("a ") + toStr(runtime::kindOf<T>()) + " named '" + name +
-                       "' already exists");
+      throw LogicError(std::string("a ") + toStr(runtime::kindOf<T>()) + " named '" + name + "' already exists");
     if (!plugin->isInitialized())
       plugin->initialize(name, type, params, *context->resources);
     instances.add<T>(name, { plugin, type, params });
@@ -179,11 +178,18 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& element, ExpansionCon
     {
       staging.addProblem(s.where, strategy->describe() + ": " + ex.what());
     }
-    staging.registerNodes(s.name, *strategy, s.where);
+    staging.registerNodes(s.name, strategy, s.where);
     expansions.push_back(std::move(x));
-    for (const auto& lim : strategy->effortLimits())
-      if (std::find(def->joint_names.begin(), def->joint_names.end(), lim.joint) == def->joint_names.end())
-        def->joint_names.push_back(lim.joint);
+    try
+    {
+      for (const auto& lim : strategy->effortLimits())
+        if (std::find(def->joint_names.begin(), def->joint_names.end(), lim.joint) == def->joint_names.end())
+          def->joint_names.push_back(lim.joint);
+    }
+    catch (const std::exception& ex)
+    {
+      staging.addProblem(s.where, strategy->describe() + ": effortLimits() threw: " + ex.what());
+    }
   }
   throwIfProblems(staging.problems(), spec.name);
 
@@ -206,11 +212,21 @@ XmlElement AdaptiveRuntime::Impl::expand(const XmlElement& element, ExpansionCon
 
   // 4. expand (pure), then make it all visible.
   XmlElement tree = expandAdaptiveTask(spec, expansions);
-  staging.commit();
-  runOf(spec.name)->define(std::move(def));
+  std::shared_ptr<TaskRun> run = runOf(spec.name);
+  std::shared_ptr<const TaskDefinition> previous = run->sharedDefinition();  // set on a reload
+  runtime::AddedInstances added = staging.commit();
+  run->define(std::move(def));
+  // If the rest of the document fails to load, this task is taken back too: the instances it
+  // added, its node types and its definition (restored to the one before a reload). The undo
+  // runs inside the same load call, on this thread, while the runtime that expands exists.
+  ctx.onLoadFailed(
+      [this, run, previous, added]()
+      {
+        instances.forget(added, factory);
+        run->define(previous);
+      });
   return tree;
 }
-
 
 //------------------------------------------------------------------------------ public API
 
@@ -245,51 +261,60 @@ void AdaptiveRuntime::install(NodeFactory& factory)
                            });
   using namespace runtime;
   Impl::registerTaskNode<AttemptLoopNode>(factory, impl_, "AttemptLoop",
-                                    "re-attempts an adaptive task; only counted attempts use up max_attempts");
+                                          "re-attempts an adaptive task; only counted attempts use up max_attempts");
   Impl::registerTaskNode<SelectStrategyNode>(factory, impl_, "SelectStrategy",
-                                       "selects the next attempt's strategy; FAILURE if none is feasible");
+                                             "selects the next attempt's strategy; FAILURE if none is feasible");
   Impl::registerTaskNode<RecordAttemptSampleNode>(
       factory, impl_, "RecordAttemptSample",
       "records joint efforts and task state of the running attempt; FAILURE when it must end at once");
-  Impl::registerTaskNode<MarkTaskDoneNode>(factory, impl_, "MarkTaskDone", "latches that the task conditions succeeded");
+  Impl::registerTaskNode<MarkTaskDoneNode>(factory, impl_, "MarkTaskDone",
+                                           "latches that the task conditions succeeded");
   Impl::registerTaskNode<CheckTaskDoneNode>(factory, impl_, "CheckTaskDone",
-                                      "SUCCESS if the task conditions succeeded during this attempt");
+                                            "SUCCESS if the task conditions succeeded during this attempt");
   Impl::registerTaskNode<TaskRecoveryNode>(factory, impl_, "TaskRecovery",
-                                     "the recovery subtree of an adaptive task (also run after a stop request)");
+                                           "the recovery subtree of an adaptive task (also run after a stop request)");
   // Two nodes are bound to a plugin as well as to their task.
-  factory.registerBuilder(makeManifest<CheckConditionNode>("CheckCondition",
-                                                           "checks a task condition (SUCCESS = done) or strategy "
-                                                           "condition (FAILURE = violated)"),
-                          [weak](const std::string& name, const NodeConfig& config) -> std::unique_ptr<TreeNode>
-                          {
-                            auto impl = weak.lock();
-                            if (!impl)
-                              throw RuntimeError("CheckCondition: the adaptive runtime no longer exists");
-                            auto run = impl->boundRun(config, "CheckCondition");
-                            const std::string cname = literalPort(config, "CheckCondition", "condition");
-                            const auto* inst = impl->instances.find<Condition>(cname);
-                            if (!inst)
-                              throw RuntimeError("CheckCondition '" + config.path + "': no condition instance named '" +
-                                                 cname + "'");
-                            NamedCondition bound { cname, inst->plugin };
-                            run->bindCondition(bound);
-                            return std::make_unique<CheckConditionNode>(name, config, run, bound);
-                          });
   factory.registerBuilder(
-      makeManifest<StrategyGuardNode>("StrategyGuard",
-                                      "ticks a strategy's subtree; a strategy that throws fails the attempt"),
+      makeManifest<CheckConditionNode>("CheckCondition",
+                                       "checks a task condition (SUCCESS = done) or strategy "
+                                       "condition (FAILURE = violated)"),
       [weak](const std::string& name, const NodeConfig& config) -> std::unique_ptr<TreeNode>
       {
         auto impl = weak.lock();
         if (!impl)
-          throw RuntimeError("StrategyGuard: the adaptive runtime no longer exists");
-        auto run = impl->boundRun(config, "StrategyGuard");
-        const std::string strategy = literalPort(config, "StrategyGuard", "strategy");
-        if (run->definition().strategyIndex(strategy) < 0)
-          throw RuntimeError("StrategyGuard '" + config.path + "': '" + strategy + "' is not a strategy of task '" +
-                             run->name() + "'");
-        return std::make_unique<StrategyGuardNode>(name, config, run, strategy);
+          throw RuntimeError("CheckCondition: the adaptive runtime no longer exists");
+        auto run = impl->boundRun(config, "CheckCondition");
+        const std::string cname = literalPort(config, "CheckCondition", "condition");
+        const auto* inst = impl->instances.find<Condition>(cname);
+        if (!inst)
+          throw RuntimeError("CheckCondition '" + config.path + "': no condition instance named '" + cname + "'");
+        NamedCondition bound { cname, inst->plugin, ConditionKind::STRATEGY };
+        try
+        {
+          bound.kind = inst->plugin->kind();
+        }
+        catch (const std::exception& ex)
+        {
+          throw RuntimeError("CheckCondition '" + config.path + "': " + inst->plugin->describe() +
+                             ": kind() threw: " + ex.what());
+        }
+        run->bindCondition(bound);
+        return std::make_unique<CheckConditionNode>(name, config, run, bound);
       });
+  factory.registerBuilder(makeManifest<StrategyGuardNode>(
+                              "StrategyGuard", "ticks a strategy's subtree; a strategy that throws fails the attempt"),
+                          [weak](const std::string& name, const NodeConfig& config) -> std::unique_ptr<TreeNode>
+                          {
+                            auto impl = weak.lock();
+                            if (!impl)
+                              throw RuntimeError("StrategyGuard: the adaptive runtime no longer exists");
+                            auto run = impl->boundRun(config, "StrategyGuard");
+                            const std::string strategy = literalPort(config, "StrategyGuard", "strategy");
+                            if (run->definition().strategyIndex(strategy) < 0)
+                              throw RuntimeError("StrategyGuard '" + config.path + "': '" + strategy +
+                                                 "' is not a strategy of task '" + run->name() + "'");
+                            return std::make_unique<StrategyGuardNode>(name, config, run, strategy);
+                          });
 }
 
 void AdaptiveRuntime::setOptions(const RuntimeOptions& options)
@@ -341,9 +366,9 @@ bool AdaptiveRuntime::requestStop(const std::string& task, const std::string& re
   auto it = impl_->runs.find(task);
   if (it == impl_->runs.end())
     return false;
-  const double now_s =
-      impl_->factory && impl_->factory->clock() ? std::chrono::duration<double>(impl_->factory->clock()->now()).count()
-                                                : 0.0;
+  const double now_s = impl_->factory && impl_->factory->clock()
+                           ? std::chrono::duration<double>(impl_->factory->clock()->now()).count()
+                           : 0.0;
   return it->second->requestStop(reason, now_s);
 }
 

@@ -97,6 +97,10 @@ PluginElementSpec pluginElement(const XmlElement& c, PluginKind kind, std::vecto
   const std::string* name = c.attribute("name");
   if (!name || name->empty())
     problems.push_back({ p.where, "<" + c.tag + "> needs a name attribute (the instance name)" });
+  else if (kind == PluginKind::STRATEGY && !isIdentifier(*name))
+    // A strategy's name becomes part of its node IDs and of the scripts the task expands to.
+    problems.push_back(
+        { p.where, "<Strategy> needs a name that is an identifier (letters, digits, _), found '" + *name + "'" });
   else
     p.name = *name;
   if (const std::string* type = c.attribute("type"))
@@ -119,9 +123,8 @@ ParsedAdaptiveTask parseAdaptiveTask(const XmlElement& e)
   s.where = whereOf(e);
   s.definition = writeXml(e);
 
-  static const std::set<std::string> kTaskAttributes = { "name",         "max_attempts",    "max_total_attempts",
-                                                         "selector",     "estimator",       "state_window",
-                                                         "state_bin_width" };
+  static const std::set<std::string> kTaskAttributes = { "name",      "max_attempts", "max_total_attempts", "selector",
+                                                         "estimator", "state_window", "state_bin_width" };
   for (const auto& [key, value] : e.attributes)
     if (!kTaskAttributes.count(key))
       problems.push_back({ s.where, "<AdaptiveTask>: unknown attribute '" + key +
@@ -198,7 +201,8 @@ ParsedAdaptiveTask parseAdaptiveTask(const XmlElement& e)
       if (slot)
         problems.push_back({ whereOf(c), "<" + c.tag + "> is given twice" });
       else if (c.children.size() != 1)
-        problems.push_back({ whereOf(c), "<" + c.tag + "> must hold exactly one node (use a Sequence for several), found " +
+        problems.push_back({ whereOf(c), "<" + c.tag +
+                                             "> must hold exactly one node (use a Sequence for several), found " +
                                              std::to_string(c.children.size()) });
       else
         slot = c.children.front();

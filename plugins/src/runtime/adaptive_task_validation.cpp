@@ -34,7 +34,9 @@ void checkPluginElement(const PluginElementSpec& p, const PluginDirectory& direc
     if (p.type && *p.type != existing->type)
       out.push_back({ p.where, kind + " '" + p.name + "' already exists with type " + existing->type + ", not " +
                                    *p.type + "; give each its own name" });
-    else if (!p.params.empty() && p.params != existing->params)
+    // With a type the element is a whole definition, so no parameters means the defaults; a
+    // reference to an existing instance is the bare name (or the same parameters again).
+    else if ((p.type || !p.params.empty()) && p.params != existing->params)
       out.push_back({ p.where, kind + " '" + p.name + "' already exists with other parameters (" +
                                    paramsText(existing->params) + "); give each configuration its own name" });
     return;
@@ -71,14 +73,18 @@ std::vector<SpecProblem> validateAdaptiveTask(const AdaptiveTaskSpec& s, const P
   if (s.max_total_attempts < 0)
     out.push_back({ s.where, owner + ": max_total_attempts must not be negative" });
   if (!(s.state_bin_width > 0.0) || !std::isfinite(s.state_bin_width))
-    out.push_back({ s.where, owner + ": state_bin_width must be a positive number, found " +
-                                 formatDouble(s.state_bin_width) });
+    out.push_back(
+        { s.where, owner + ": state_bin_width must be a positive number, found " + formatDouble(s.state_bin_width) });
   if (!(s.state_window_lo <= s.state_window_hi) || !std::isfinite(s.state_window_lo) ||
       !std::isfinite(s.state_window_hi))
     out.push_back({ s.where, owner + ": state_window must be 's_L;s_U' with s_L <= s_U, found " +
                                  formatDouble(s.state_window_lo) + ";" + formatDouble(s.state_window_hi) });
   if (s.strategies.empty())
     out.push_back({ s.where, owner + " has no <Strategy>" });
+  if (s.strategies.size() > kMaxStrategiesPerTask)
+    out.push_back({ s.where, owner + " lists " + std::to_string(s.strategies.size()) + " strategies; at most " +
+                                 std::to_string(kMaxStrategiesPerTask) +
+                                 " are supported (the selectors' strategy sets)" });
   if (!s.selector)
     out.push_back({ s.where, owner + " names no selector (a <Selector> element or selector=\"NAME\")" });
 

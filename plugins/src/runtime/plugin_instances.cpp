@@ -109,7 +109,8 @@ std::shared_ptr<Condition> InstanceStaging::resolveOwnCondition(const std::strin
   return own.condition;
 }
 
-void InstanceStaging::registerNodes(const std::string& name, Strategy& strategy, const SourceLocation& where)
+void InstanceStaging::registerNodes(const std::string& name, const std::shared_ptr<Strategy>& strategy,
+                                    const SourceLocation& where)
 {
   if (instances_.strategiesWithNodes().count(name) ||
       std::find(strategies_given_nodes_.begin(), strategies_given_nodes_.end(), name) != strategies_given_nodes_.end())
@@ -122,34 +123,71 @@ void InstanceStaging::registerNodes(const std::string& name, Strategy& strategy,
   const std::vector<std::string> before = factory_->registeredIDs();
   try
   {
-    strategy.registerNodes(*factory_);
+    strategy->registerNodes(*factory_);
   }
   catch (const std::exception& ex)
   {
-    addProblem(where, strategy.describe() + ": cannot register its nodes: " + ex.what());
+    addProblem(where, strategy->describe() + ": cannot register its nodes: " + ex.what());
   }
   // Whatever it registered (also before it threw) is undone if the load fails.
   const std::vector<std::string> after = factory_->registeredIDs();
   std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
                       std::back_inserter(registered_node_ids_));
   strategies_given_nodes_.push_back(name);
+  strategies_with_builders_.push_back(strategy);
 }
 
-void InstanceStaging::commit()
+AddedInstances InstanceStaging::commit()
 {
   if (!problems_.empty())
     throw LogicError("InstanceStaging::commit() with problems");
-  for (auto& [name, inst] : strategies_)
-    instances_.add<Strategy>(name, std::move(inst));
-  for (auto& [name, inst] : conditions_)
-    instances_.add<Condition>(name, std::move(inst));
-  for (auto& [name, inst] : selectors_)
-    instances_.add<StrategySelector>(name, std::move(inst));
-  for (auto& [name, inst] : estimators_)
-    instances_.add<TaskStateEstimator>(name, std::move(inst));
+  AddedInstances added;
+  auto move_all = [&](auto& staged_map, auto tag)
+  {
+    using T = typename decltype(tag)::type;
+    for (auto& [name, inst] : staged_map)
+    {
+      instances_.add<T>(name, std::move(inst));
+      added.instances.emplace_back(kindOf<T>(), name);
+    }
+  };
+  move_all(strategies_, std::common_type<Strategy>());
+  move_all(conditions_, std::common_type<Condition>());
+  move_all(selectors_, std::common_type<StrategySelector>());
+  move_all(estimators_, std::common_type<TaskStateEstimator>());
   for (const auto& name : strategies_given_nodes_)
     instances_.strategiesWithNodes().insert(name);
+  added.node_ids = registered_node_ids_;
+  for (const auto& strategy : strategies_with_builders_)
+    factory_->addKeepAlive(strategy);
+  added.strategies_given_nodes = strategies_given_nodes_;
   committed_ = true;
+  return added;
+}
+
+void PluginInstances::forget(const AddedInstances& added, NodeFactory* factory)
+{
+  for (const auto& [kind, name] : added.instances)
+    switch (kind)
+    {
+      case PluginKind::STRATEGY:
+        strategies_.erase(name);
+        break;
+      case PluginKind::CONDITION:
+        conditions_.erase(name);
+        break;
+      case PluginKind::SELECTOR:
+        selectors_.erase(name);
+        break;
+      case PluginKind::ESTIMATOR:
+        estimators_.erase(name);
+        break;
+    }
+  for (const auto& name : added.strategies_given_nodes)
+    strategies_with_nodes_.erase(name);
+  if (factory)
+    for (const auto& id : added.node_ids)
+      factory->unregisterBuilder(id);
 }
 
 }  // namespace adaptive_bt::runtime

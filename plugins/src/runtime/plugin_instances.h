@@ -45,6 +45,15 @@ constexpr PluginKind kindOf()
   }
 }
 
+/// What one committed InstanceStaging added, so that a document load that fails later can
+/// take it back (PluginInstances::forget).
+struct AddedInstances
+{
+  std::vector<std::pair<PluginKind, std::string>> instances;
+  std::vector<std::string> node_ids;  ///< node types registered for its strategies
+  std::vector<std::string> strategies_given_nodes;
+};
+
 /// Every named instance of a runtime, by kind. Threading: the tree-building thread.
 class PluginInstances
 {
@@ -86,6 +95,8 @@ public:
   bool describe(PluginKind kind, const std::string& name, std::string& type,
                 std::map<std::string, std::string>& params) const;
   std::vector<std::string> names(PluginKind kind) const;
+  /// Removes what `added` added (and unregisters its node types from `factory`).
+  void forget(const AddedInstances& added, NodeFactory* factory);
 
   /// Strategies whose node types are in the factory already (registered once per instance).
   std::set<std::string>& strategiesWithNodes() { return strategies_with_nodes_; }
@@ -122,14 +133,16 @@ public:
   std::shared_ptr<Condition> resolveOwnCondition(const std::string& instance_name, const OwnCondition& own,
                                                  const Strategy& strategy, const SourceLocation& where);
 
-  /// Registers the node types of strategy `name` once (rolled back with the rest).
-  void registerNodes(const std::string& name, Strategy& strategy, const SourceLocation& where);
+  /// Registers the node types of strategy `name` once (rolled back with the rest). Once
+  /// committed, the factory keeps the strategy alive: its node builders call into it, and the
+  /// factory may outlive this runtime.
+  void registerNodes(const std::string& name, const std::shared_ptr<Strategy>& strategy, const SourceLocation& where);
 
   void addProblem(const SourceLocation& where, const std::string& message) { problems_.push_back({ where, message }); }
   const std::vector<SpecProblem>& problems() const { return problems_; }
 
-  /// Makes every staged instance visible. Only without problems.
-  void commit();
+  /// Makes every staged instance visible. Only without problems. Returns what it added.
+  AddedInstances commit();
 
 private:
   template <typename T>
@@ -145,6 +158,7 @@ private:
   std::map<std::string, Instance<TaskStateEstimator>> estimators_;
   std::vector<std::string> registered_node_ids_;
   std::vector<std::string> strategies_given_nodes_;
+  std::vector<std::shared_ptr<Strategy>> strategies_with_builders_;
   std::vector<SpecProblem> problems_;
   bool committed_ = false;
 };

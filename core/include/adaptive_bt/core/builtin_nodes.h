@@ -69,10 +69,6 @@ public:
 
 protected:
   NodeStatus tick() override;
-  void halt() override;
-
-private:
-  int running_child_ = -1;
 };
 
 /// Fallback (AsyncFallback when `asynch`): the dual of Sequence.
@@ -102,10 +98,6 @@ public:
 
 protected:
   NodeStatus tick() override;
-  void halt() override;
-
-private:
-  int running_child_ = -1;
 };
 
 /// Parallel(success_count = -1, failure_count = 1).

@@ -31,6 +31,13 @@ public:
   /// expanded and validated like the document's own. A tree whose ID the document already
   /// has is skipped when its content is identical and an error otherwise.
   virtual void addTrees(const std::string& xml, const std::string& file_name) = 0;
+  /// Registers `undo` to run if the document's load fails after this expander returned (a
+  /// later element or tree of the same document is rejected): what the expander made visible
+  /// outside the document (e.g. an adaptive task's definition and its plugin instances) is
+  /// taken back, so a corrected reload starts from where the failed one began. Undos run in
+  /// reverse order of registration, before the LoadError propagates; one that throws is
+  /// ignored (the load's own error is the one reported).
+  virtual void onLoadFailed(std::function<void()> undo) = 0;
 };
 
 /// Rewrites a macro element (e.g. <AdaptiveTask>) into engine nodes. Throw LoadError (or any

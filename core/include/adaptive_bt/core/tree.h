@@ -76,9 +76,10 @@ public:
   /// Default of wakeUpBudget(). Legitimate trees need far fewer in one tick: a
   /// SequenceWithMemory of N synchronous children re-ticks N-1 times, Repeat num_cycles=N over
   /// a synchronous child N-1 times, every BT.CPP trace of BT_SEMANTICS_EXAMPLES.md at most
-  /// once. And 1000 root ticks of a 100-node tree take about 0.8 ms (flat_sequence_100 bench),
-  /// within one 2 ms control step: a tree that never yields delays a safety monitor by about
-  /// one step, not forever.
+  /// once. The budget counts re-ticks, not time: 1000 root ticks of a 100-node tree take
+  /// about 0.8 ms (flat_sequence_100 bench), within one 2 ms control step, but the cost grows
+  /// with the nodes ticked each time, so a host that must act every control step with a large
+  /// tree lowers the budget. Either way a tree that never yields delays the host, not forever.
   static constexpr size_t kDefaultWakeUpBudget = 1000;
   /// How many times one tickOnce() may tick the root again at once because a node asked for
   /// a wake-up (the first tick is not counted). 0 makes tickOnce() tick the root once, like
@@ -110,6 +111,7 @@ private:
   // Destroyed last: shared libraries whose code the nodes run (plugins).
   std::vector<std::shared_ptr<void>> keep_alive_;
   std::shared_ptr<const Clock> clock_;
+  friend class TreeStateObserver;  // attaches to the context, which survives a move of the Tree
   std::unique_ptr<TreeContext> context_;
   // Declared after context_: nodes cancel their timers in their destructors.
   std::vector<std::shared_ptr<const NodeManifest>> manifests_;
@@ -119,6 +121,10 @@ private:
   Blackboard::Ptr root_blackboard_;
   std::string main_tree_id_;
   size_t wake_up_budget_ = kDefaultWakeUpBudget;
+  // The spent-budget warning is repeated at 1, 10, 100... spent tickOnce()s in a row for the
+  // same node, not at every tick (at 500 Hz that would flood the log).
+  mutable const TreeNode* budget_warned_node_ = nullptr;
+  mutable size_t budget_spent_in_a_row_ = 0;
   LogSink log_sink_ = logToStderr;
 };
 

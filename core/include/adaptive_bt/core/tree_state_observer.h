@@ -16,7 +16,8 @@ namespace adaptive_bt
 /// change (as without it). Attached, a status change costs one array write.
 ///
 /// Threading: the thread that ticks the tree. The tree has one observer slot; this class takes
-/// it for its lifetime (and gives it back in its destructor).
+/// it for its lifetime and gives it back in its destructor if nobody took it since. It follows
+/// the tree when the Tree object is moved; it must not outlive the tree itself.
 class TreeStateObserver : public StatusObserver
 {
 public:
@@ -40,7 +41,7 @@ public:
   void onStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus current) override;
 
 private:
-  Tree& tree_;
+  TreeContext* context_;  ///< the tree's context: stays put when the Tree object is moved
   std::vector<const TreeNode*> order_;
   std::vector<NodeStatus> last_;  ///< by UID: last non-IDLE status set since the last snapshot
 };

@@ -35,6 +35,10 @@ public:
 /// existing instance named with another type or other parameters, a task redefined
 /// differently. Problems that need the plugin itself (parameters, resources, the kind of a
 /// condition) are found when instantiating.
+/// The most strategies one adaptive task may list (the shipped selectors plan over strategy
+/// sets held as 64-bit masks).
+constexpr size_t kMaxStrategiesPerTask = 64;
+
 std::vector<SpecProblem> validateAdaptiveTask(const AdaptiveTaskSpec& spec, const PluginDirectory& directory);
 
 }  // namespace adaptive_bt

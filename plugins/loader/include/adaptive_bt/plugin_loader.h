@@ -15,8 +15,10 @@ namespace adaptive_bt
 /// package (for its plugin XML) and CMAKE_PREFIX_PATH its devel or install space (for the
 /// library). The wrappers in build/bin set both for this package.
 ///
-/// The loader must outlive everything created from the libraries it loaded: keep it alive
-/// longer than the factory and the trees (NodeFactory::addKeepAlive does that for you).
+/// What it creates keeps its shared library loaded, whatever the order of destruction: each
+/// plugin instance holds the class loader it came from, a catalog holds the loaders it asks,
+/// and a factory holds the node libraries registered into it (NodeFactory::addKeepAlive), so
+/// the PluginLoader itself may go first.
 class PluginLoader
 {
 public:
@@ -34,12 +36,12 @@ public:
 
   /// Makes `catalog` create strategies, conditions, selectors and estimators it does not know
   /// in-process through pluginlib (base classes adaptive_bt::Strategy, ::Condition,
-  /// ::StrategySelector, ::TaskStateEstimator). This loader must outlive every plugin created.
+  /// ::StrategySelector, ::TaskStateEstimator).
   void installInto(PluginCatalog& catalog);
 
 private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;  // shared with the catalogs it is installed into
 };
 
 }  // namespace adaptive_bt
