@@ -40,6 +40,8 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   catkin_package(
     INCLUDE_DIRS core/include plugins/include
     LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime
+    # The API's headers (hardware.h, perception.h, motion_planner.h) use Eigen.
+    DEPENDS EIGEN3
     CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs message_runtime)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
@@ -80,6 +82,7 @@ target_link_libraries(adaptive_bt_experience PUBLIC adaptive_bt_core PRIVATE SQL
 add_library(adaptive_bt_sim
   sim/src/arm_model.cpp
   sim/src/compliant_base.cpp
+  sim/src/device_frame.cpp
   sim/src/estop.cpp
   sim/src/grocery_item.cpp
   sim/src/scene.cpp
@@ -179,7 +182,7 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
-  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/subtree_strategy.cpp)
+  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
 
@@ -228,7 +231,9 @@ add_library(adaptive_bt_lockstep
   sim/lockstep/src/sim_device_state_source.cpp
   sim/lockstep/src/sim_gripper.cpp
   sim/lockstep/src/sim_joint_state_source.cpp
-  sim/lockstep/src/sim_motion_planner.cpp)
+  sim/lockstep/src/sim_motion_planner.cpp
+  sim/lockstep/src/reporting_device_perception.cpp
+  sim/lockstep/src/reporting_motion_planner.cpp)
 target_include_directories(adaptive_bt_lockstep PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep/include>)
 target_link_libraries(adaptive_bt_lockstep PUBLIC adaptive_bt_runtime adaptive_bt_sim adaptive_bt_sim_camera adaptive_bt_perception adaptive_bt_planning)
 

@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "adaptive_bt/sim/scene.h"
 #include "adaptive_bt/sim/simulator.h"
 
@@ -31,6 +33,7 @@ void BM_SimStepValveGrasped(benchmark::State& state)
   SceneConfig scene = loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
   scene.valves[0].rotation_from_closed_rad = 30.0;
   scene.sensors.grasp_offset_m = 0.0;
+  scene.grasp_alignment_tolerance_rad = M_PI;  // this measures the coupling, not the jaw alignment
   Simulator sim(scene);
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   target.translation() = sim.armBaseWorld().inverse() * sim.valveSpec("needle_valve").hub_world;

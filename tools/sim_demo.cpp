@@ -2,9 +2,11 @@
 //
 //   sim_demo [--scene FILE] [--tree FILE] [--seed N] [--experience DB] [--trials N] [--quiet]
 //
-// The robot approaches the valve and grasps its hub head-on (the host does this setup once
-// per trial), then the tree runs: one root tick per 2 ms control step of the simulator.
-// Prints the adaptive runtime's events as they happen and a summary per trial. Exit status:
+// The tree runs from the scene's start, one root tick per 2 ms control step of the simulator:
+// the strategy's setup finds the valve's handle with the wrist camera, plans the approach and
+// the grasp, and grasps it, then twists. Prints what the robot perceived and planned
+// ("robot:" lines), the adaptive runtime's events as they happen, and a summary per trial
+// (--quiet: the summary only). Exit status:
 // 0 every trial succeeded, 1 a trial failed, 2 bad arguments or a file that does not load.
 
 #include <chrono>
@@ -64,7 +66,10 @@ std::string describe(const RuntimeEvent& e)
       out += "attempt " + std::to_string(e.attempt_index + 1) + " ended: " + toStr(r.outcome);
       if (!r.ended_by.empty())
         out += " by " + r.ended_by;
-      out += " (" + r.reason + "), " + formatRounded(r.duration_s, 3) + " s, " +
+      out += " (" + r.reason + "), " + formatRounded(r.duration_s, 3) + " s" +
+             (r.setup_duration_s > 0.0 ? " after a " + formatRounded(r.setup_duration_s, 3) + " s approach and grasp"
+                                       : std::string()) +
+             ", " +
              (e.attempt.counted_decided ? (e.attempt.counted ? "counted" : "not counted") : "counted if repeated");
       return out;
     }
@@ -177,16 +182,13 @@ int main(int argc, char** argv)
     options.runtime.device_instance = valve;
     options.runtime.seed = trial_scene.seed;
     options.runtime.trial_index = int(trial);
+    if (!quiet)
+      options.robot_report = [](const std::string& line) { std::cout << "   robot: " << line << "\n"; };
     lockstep::LockstepHost host(trial_scene, catalog, options);
     sim::Simulator& sim = host.simulator();
     std::cout << "== trial " << trial + 1 << " of " << trials << ": " << valve << ", "
               << formatRounded(sim.valve(valve).rotationToClosed(), 3)
               << " rad from closed (unknown to the robot), seed " << trial_scene.seed << "\n";
-    if (!host.graspValveHubHeadOn(valve))
-    {
-      std::cerr << "sim_demo: the arm could not reach and grasp the hub of " << valve << "\n";
-      return 2;
-    }
     host.runtime().setEventSink(
         [quiet](const RuntimeEvent& e)
         {

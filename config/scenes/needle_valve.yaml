@@ -7,7 +7,9 @@ base:
   linear_compliance_m_per_n: 1.5e-4
   angular_compliance_rad_per_nm: 8.0e-4
 arm:
-  q_initial: [0, 1.5, -1.0, -0.54, 0, 0]
+  # Ready: the robot has walked up with the wrist camera 0.4 m in front of the valve, looking
+  # at its hub (found by inverse kinematics of that camera pose), where perception is accurate.
+  q_initial: [0, 0.4338, -0.3086, -0.1253, 0, 0]
 sensors: {effort_noise_nm: 0.02, position_noise_rad: 0.0001, grasp_offset_m: 0.002}
 valves:
   - file: ../devices/needle_valve.yaml

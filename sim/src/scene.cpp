@@ -278,6 +278,7 @@ SceneConfig loadScene(const std::string& path)
   c.seed = root.get<uint64_t>("seed", c.seed);
   c.servo_gain_per_s = root.positive("servo_gain_per_s", c.servo_gain_per_s);
   c.grasp_tolerance_m = root.positive("grasp_tolerance_m", c.grasp_tolerance_m);
+  c.grasp_alignment_tolerance_rad = root.positive("grasp_alignment_tolerance_rad", c.grasp_alignment_tolerance_rad);
   {
     Reader b(root.child("base"), path + ": base");
     const auto pose = b.get<std::vector<double>>("pose", { 0, 0, 0, 0 });

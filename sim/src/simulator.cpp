@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "adaptive_bt/sim/device_frame.h"
+
 namespace adaptive_bt::sim
 {
 namespace
@@ -77,7 +79,10 @@ Simulator::Simulator(SceneConfig config)
   for (const auto& it : config_.items)
     items_.emplace_back(it.params, it.pose_world);
   for (auto& v : config_.valves)
+  {
     v.axis_world.normalize();
+    valve_frames_world_.push_back(deviceFrameWorld(v.hub_world, v.axis_world, tagsAttachedTo(config_, v.params.name)));
+  }
   for (auto& e : config_.estops)
     e.axis_out_world.normalize();
   for (const auto& f : config_.faults)
@@ -106,6 +111,15 @@ GroceryItem& Simulator::item(const std::string& name)
 const ValveSpec& Simulator::valveSpec(const std::string& name) const
 {
   return config_.valves[findByName(valves_, name, "valve")];
+}
+const Eigen::Isometry3d& Simulator::valveFrameWorld(const std::string& name) const
+{
+  return valve_frames_world_[findByName(valves_, name, "valve")];
+}
+Eigen::Vector3d Simulator::valveHandleDirectionWorld(const std::string& name) const
+{
+  const size_t i = findByName(valves_, name, "valve");
+  return handleDirectionWorld(valve_frames_world_[i], valves_[i].angle());
 }
 const EStopSpec& Simulator::estopSpec(const std::string& name) const
 {
@@ -271,7 +285,19 @@ void Simulator::tryGrasp()
     g.tool_orientation_at_grasp = Eigen::Quaterniond(tool.linear());
     g.device_angle_at_grasp = valves_[i].angle();
     if (radial < tol && std::fabs(x_tool.dot(spec.axis_world)) > 0.9)
+    {
+      // The bar must lie between the jaws (along the tool's y), modulo the handle's symmetry:
+      // a T-bar looks the same turned by half a turn, and so does its grip.
+      const Eigen::Vector3d bar = handleDirectionWorld(valve_frames_world_[i], valves_[i].angle());
+      const double misalignment = std::acos(std::min(1.0, std::fabs(bar.dot(tool.linear().col(1)))));
+      if (spec.params.handle != "handwheel" && misalignment > config_.grasp_alignment_tolerance_rad)
+      {
+        log("grasp",
+            spec.params.name + " missed: the jaws are " + std::to_string(misalignment) + " rad off the handle's bar");
+        continue;
+      }
       g.kind = GraspKind::VALVE_HEAD_ON;
+    }
     else if (std::fabs(radial - spec.params.handle_radius_m) < tol)
     {
       g.kind = GraspKind::VALVE_SIDE;

@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "head_on_grasp_node.h"
+
 namespace adaptive_bt::strategies
 {
 namespace
 {
-/// Phases of one attempt: an optional regrasp (open, wind back, close), then the twist.
+/// Phases of one attempt's twist: an optional regrasp (open, wind back, close), then the twist.
 class TwistNode : public StatefulActionNode
 {
 public:
-  TwistNode(const std::string& name, const NodeConfig& config, const JointTwistStrategy* owner)
+  TwistNode(const std::string& name, const NodeConfig& config, JointTwistStrategy* owner)
       : StatefulActionNode(name, config), owner_(owner)
   {
   }
@@ -20,8 +22,7 @@ public:
 protected:
   NodeStatus onStart() override
   {
-    const double room = roomToTwist();
-    if (room >= owner_->twistRad() - 1e-6)
+    if (owner_->roomToTwist(owner_->arm().currentPositions()) >= owner_->twistRad() - 1e-6)
       return startTwist();
     owner_->gripper().command(false, owner_->gripEffortNm());
     phase_ = Phase::OPENING;
@@ -38,13 +39,23 @@ protected:
         if (!settled(g.position()))
           return NodeStatus::RUNNING;
         return startWindBack();
+      case Phase::PLANNING_WIND:
+      {
+        MotionPlanner& planner = owner_->planner();
+        const MotionPlanner::State state = planner.state();
+        if (state == MotionPlanner::State::PLANNING)
+          return NodeStatus::RUNNING;
+        if (state != MotionPlanner::State::SUCCEEDED || planner.result().positions.empty())
+          return fail("no path to turn " + owner_->joint() + " back for the regrasp: " + planner.result().message);
+        return startWinding(planner.result().positions);
+      }
       case Phase::WINDING:
       {
         const MotionStatus st = owner_->arm().status();
         if (st.state == MotionStatus::State::RUNNING)
           return NodeStatus::RUNNING;
         if (st.state != MotionStatus::State::SUCCEEDED)
-          return NodeStatus::FAILURE;
+          return fail("turning " + owner_->joint() + " back for the regrasp did not arrive: " + st.message);
         g.command(true, owner_->gripEffortNm());
         phase_ = Phase::CLOSING;
         settle_ = 0;
@@ -54,8 +65,10 @@ protected:
         if (!settled(g.position()))
           return NodeStatus::RUNNING;
         if (!g.isGrasping())
-          return NodeStatus::FAILURE;  // the regrasp missed the handle
-        return roomToTwist() >= 1e-3 ? startTwist() : NodeStatus::FAILURE;
+          return fail("the regrasp closed on nothing");
+        return owner_->roomToTwist(owner_->arm().currentPositions()) >= 1e-3
+                   ? startTwist()
+                   : fail("no room to twist after the regrasp");
       case Phase::TWISTING:
         switch (owner_->arm().status().state)
         {
@@ -64,30 +77,33 @@ protected:
           case MotionStatus::State::RUNNING:
             return NodeStatus::RUNNING;
           default:
-            return NodeStatus::FAILURE;
+            return fail("the twist stopped: " + owner_->arm().status().message);
         }
     }
     return NodeStatus::FAILURE;
   }
 
-  void onHalted() override { owner_->arm().cancel(); }
+  void onHalted() override
+  {
+    if (phase_ == Phase::PLANNING_WIND)
+      owner_->planner().cancel();
+    owner_->arm().cancel();
+  }
 
 private:
   enum class Phase
   {
     OPENING,
+    PLANNING_WIND,
     WINDING,
     CLOSING,
     TWISTING
   };
 
-  /// How far the joint can still turn in the twisting direction, within the margin.
-  double roomToTwist() const
+  NodeStatus fail(const std::string& why)
   {
-    const std::vector<double> q = owner_->arm().currentPositions();
-    const auto [lo, hi] = owner_->arm().jointLimits(owner_->jointIndex());
-    const double qj = q[owner_->jointIndex()];
-    return owner_->direction() > 0 ? (hi - owner_->limitMarginRad()) - qj : qj - (lo + owner_->limitMarginRad());
+    owner_->noteFailure(why);
+    return NodeStatus::FAILURE;
   }
 
   /// The gripper stopped moving (a few ticks without change).
@@ -103,29 +119,75 @@ private:
     ArmMotion& arm = owner_->arm();
     std::vector<double> q = arm.currentPositions();
     const size_t j = owner_->jointIndex();
-    const double angle = std::min(owner_->twistRad(), roomToTwist());
+    const double angle = std::min(owner_->twistRad(), owner_->roomToTwist(q));
     if (angle < 1e-3)
-      return NodeStatus::FAILURE;
+      return fail("no room to twist " + owner_->joint());
     q[j] += owner_->direction() * angle;
     phase_ = Phase::TWISTING;
-    return arm.start({ q }, { angle / owner_->speedRadS() }).empty() ? NodeStatus::RUNNING : NodeStatus::FAILURE;
+    const std::string why = arm.start({ q }, { angle / owner_->speedRadS() });
+    return why.empty() ? NodeStatus::RUNNING : fail("the arm refused the twist: " + why);
   }
 
+  /// Where the jaws meet the bar again: the joint turned back by whole multiples of the
+  /// handle's symmetry (the bar has not moved since the jaws let go of it), as far as the range
+  /// allows. The twisting joint turns the tool about the stem, so the handle angle measured by
+  /// the wrist and the joint's angle move together.
   NodeStatus startWindBack()
   {
     ArmMotion& arm = owner_->arm();
     std::vector<double> q = arm.currentPositions();
     const size_t j = owner_->jointIndex();
     const auto [lo, hi] = arm.jointLimits(j);
-    const double target = owner_->direction() > 0 ? lo + owner_->limitMarginRad() : hi - owner_->limitMarginRad();
-    const double angle = std::fabs(target - q[j]);
-    q[j] = target;
-    phase_ = Phase::WINDING;
-    return arm.start({ q }, { std::max(angle, 1e-3) / owner_->windSpeedRadS() }).empty() ? NodeStatus::RUNNING
-                                                                                         : NodeStatus::FAILURE;
+    const double margin = owner_->limitMarginRad();
+    const double symmetry = owner_->handleSymmetryRad();
+    const double back = -owner_->direction();
+    int turns = 0;
+    while (true)
+    {
+      const double next = q[j] + back * (turns + 1) * symmetry;
+      if (next < lo + margin || next > hi - margin)
+        break;
+      ++turns;
+    }
+    if (turns == 0)
+      return fail("no room to turn " + owner_->joint() + " back by the handle's symmetry (" + std::to_string(symmetry) +
+                  " rad) for a regrasp");
+    q[j] += back * turns * symmetry;
+    if (!owner_->hasPlanner())
+      return startWinding({ q });
+    MotionPlanRequest request;
+    request.kind = MotionPlanRequest::Kind::TO_JOINTS;
+    request.goal_q = q;
+    request.allowed_contact = owner_->device();
+    const std::string why = owner_->planner().request(request);
+    if (!why.empty())
+      return fail("cannot plan the regrasp's turn: " + why);
+    phase_ = Phase::PLANNING_WIND;
+    return NodeStatus::RUNNING;
   }
 
-  const JointTwistStrategy* owner_;
+  /// Moves through `path` at the wind speed of the most-moving joint (the twisting one).
+  NodeStatus startWinding(const std::vector<std::vector<double>>& path)
+  {
+    ArmMotion& arm = owner_->arm();
+    std::vector<double> previous = arm.currentPositions();
+    std::vector<double> times;
+    double t = 0.0;
+    for (const auto& q : path)
+    {
+      double largest = 0.0;
+      for (size_t i = 0; i < q.size() && i < previous.size(); ++i)
+        largest = std::max(largest, std::fabs(q[i] - previous[i]));
+      t += std::max(largest, 1e-3) / owner_->windSpeedRadS();
+      times.push_back(t);
+      previous = q;
+    }
+    phase_ = Phase::WINDING;
+    const std::string why = arm.start(path, times);
+    return why.empty() ? NodeStatus::RUNNING : fail("the arm refused the regrasp's turn: " + why);
+  }
+
+  JointTwistStrategy* owner_;
   Phase phase_ = Phase::TWISTING;
   int settle_ = 0;
   double last_position_ = 0.0;
@@ -134,8 +196,15 @@ private:
 
 std::string JointTwistStrategy::subtreeXml() const
 {
-  return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"" + subtreeId() + "\"><" + nodeId("Twist") +
-         "/></BehaviorTree></root>";
+  return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"" + subtreeId() + "\"><Sequence><" + nodeId("Grasp") + "/><" +
+         nodeId("Twist") + "/></Sequence></BehaviorTree></root>";
+}
+
+double JointTwistStrategy::roomToTwist(const std::vector<double>& q) const
+{
+  const auto [lo, hi] = arm_->jointLimits(joint_index_);
+  const double qj = q.at(joint_index_);
+  return direction_ > 0 ? (hi - limit_margin_rad_) - qj : qj - (lo + limit_margin_rad_);
 }
 
 void JointTwistStrategy::onConfigure(const ParameterMap& params, const ResourceRegistry& resources)
@@ -161,14 +230,39 @@ void JointTwistStrategy::onConfigure(const ParameterMap& params, const ResourceR
     throw RuntimeError(describe() +
                        ": direction must be +1 or -1; twist_rad, speed_rad_s, wind_speed_rad_s and "
                        "grip_effort_nm positive; limit_margin_rad not negative");
+
+  device_ = params.get<std::string>("device", "");
+  approach_offset_m_ = params.get<double>("approach_offset_m", approach_offset_m_);
+  approach_speed_factor_ = params.get<double>("approach_speed_factor", approach_speed_factor_);
+  grasp_speed_m_s_ = params.get<double>("grasp_speed_m_s", grasp_speed_m_s_);
+  min_perception_quality_ = params.get<double>("min_perception_quality", min_perception_quality_);
+  handle_symmetry_rad_ = params.get<double>("handle_symmetry_rad", handle_symmetry_rad_);
+  if (!(approach_offset_m_ > 0.0) || !(approach_speed_factor_ > 0.0) || approach_speed_factor_ > 1.0 ||
+      !(grasp_speed_m_s_ > 0.0) || min_perception_quality_ < 0.0 || min_perception_quality_ > 1.0 ||
+      !(handle_symmetry_rad_ > 0.0))
+    throw RuntimeError(describe() +
+                       ": approach_offset_m, grasp_speed_m_s and handle_symmetry_rad must be positive, "
+                       "approach_speed_factor in (0, 1], min_perception_quality in [0, 1]");
+  // The planner is used when the host has one (the regrasp's turn too); perception only for
+  // the setup, which needs both.
+  planner_ = resources.findShared<MotionPlanner>();
+  if (hasSetup())
+  {
+    perception_ = resources.getShared<DevicePerception>(describe() + " (device=\"" + device_ + "\")");
+    planner_ = resources.getShared<MotionPlanner>(describe() + " (device=\"" + device_ + "\")");
+  }
 }
 
 void JointTwistStrategy::onRegisterNodes(NodeFactory& factory)
 {
-  const JointTwistStrategy* self = this;
+  JointTwistStrategy* self = this;
   factory.registerBuilder(makeManifest<TwistNode>(nodeId("Twist"), "turns " + joint_ + " through a bounded angle"),
                           [self](const std::string& name, const NodeConfig& config)
                           { return std::make_unique<TwistNode>(name, config, self); });
+  factory.registerBuilder(
+      makeManifest<HeadOnGraspNode>(nodeId("Grasp"), "perceives the handle, plans the approach and grasps it head-on"),
+      [self](const std::string& name, const NodeConfig& config)
+      { return std::make_unique<HeadOnGraspNode>(name, config, self); });
 }
 
 }  // namespace adaptive_bt::strategies

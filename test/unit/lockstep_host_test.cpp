@@ -42,7 +42,46 @@ TEST(LockstepHost, ProvidesTheRobotInterfacesFromTheScene)
   ASSERT_NE(r.find<EffortSnapshots>(), nullptr);
   EXPECT_EQ(r.find<ArmMotion>()->jointNames().size(), host.simulator().arm().dof());
   EXPECT_EQ(r.find<JointStateSource>()->latest().names.size(), host.simulator().arm().dof() + 1);
-  EXPECT_DOUBLE_EQ(r.find<DeviceStateSource>()->latest().rotation_rad, host.simulator().valve("needle_valve").angle());
+  // Nothing turned through the wrist yet.
+  EXPECT_DOUBLE_EQ(r.find<DeviceStateSource>()->latest().rotation_rad, 0.0);
+}
+
+TEST(LockstepHost, TheValveRotationIsMeasuredThroughTheGraspedWrist)
+{
+  sim::SceneConfig s = scene("needle_valve");
+  s.sensors.grasp_offset_m = 0.0;
+  lockstep::LockstepHost host(s, shippedCatalog());
+  sim::Simulator& sim = host.simulator();
+  const DeviceStateSource& device = *host.resources().find<DeviceStateSource>();
+  ASSERT_TRUE(host.graspValveHubHeadOn("needle_valve"));
+  const double reading_at_grasp = device.latest().rotation_rad;
+  const double angle_at_grasp = sim.valve("needle_valve").angle();
+  // Twist closing (joint6 negative) by 0.8 rad: the reading follows the handle.
+  Eigen::VectorXd q = sim.q();
+  q[5] -= 0.8;
+  ASSERT_EQ(sim.startTrajectory({ { q, 2.0 } }), "");
+  for (int i = 0; i < 1250; ++i)
+  {
+    sim.step();
+    device.latest();  // the host reads it every tick
+  }
+  const double turned = sim.valve("needle_valve").angle() - angle_at_grasp;
+  EXPECT_NEAR(turned, 0.8, 0.05);
+  EXPECT_NEAR(device.latest().rotation_rad - reading_at_grasp, turned, 2e-3);
+  // Released, the wrist turning back tells nothing about the handle: the reading stays.
+  sim.commandGripper(false, 10.0);
+  sim.stepFor(0.5);
+  const double released = device.latest().rotation_rad;
+  q = sim.q();
+  q[5] += 0.8;
+  ASSERT_EQ(sim.startTrajectory({ { q, 2.0 } }), "");
+  for (int i = 0; i < 1250; ++i)
+  {
+    sim.step();
+    device.latest();
+  }
+  EXPECT_NEAR(device.latest().rotation_rad, released, 1e-9);
+  EXPECT_NEAR(sim.valve("needle_valve").angle() - angle_at_grasp, turned, 1e-6);
 }
 
 TEST(LockstepHost, PicksTheDeviceItIsToldOrTheFirstOne)
@@ -52,7 +91,15 @@ TEST(LockstepHost, PicksTheDeviceItIsToldOrTheFirstOne)
   EXPECT_NE(estop.resources().find<DeviceStateSource>(), nullptr);
   lockstep::LockstepHostOptions options;
   options.device = "no_such_device";
-  EXPECT_THROW(lockstep::LockstepHost(scene("needle_valve"), shippedCatalog(), options), std::out_of_range);
+  try
+  {
+    lockstep::LockstepHost host(scene("needle_valve"), shippedCatalog(), options);
+    FAIL() << "a device the scene does not have";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_STREQ(e.what(), "the scene has no valve or e-stop named 'no_such_device'; it has: needle_valve");
+  }
 }
 
 TEST(LockstepHost, EachStepAdvancesOneControlPeriodAndTicksOnce)

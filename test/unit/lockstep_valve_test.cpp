@@ -66,3 +66,62 @@ TEST(LockstepValve, FastStrategyUntilTheSeatThenTheStrongOneFinishes)
   // Recorded with the offset that makes tight read 0 (the appendix's shift).
   EXPECT_EQ(store->counts().attempts, 3u);
 }
+
+namespace
+{
+/// Grasp and release events of the simulator's log, in order ("grasp needle_valve head-on").
+std::vector<std::string> graspEvents(const sim::Simulator& sim)
+{
+  std::vector<std::string> out;
+  for (const auto& e : sim.events())
+    if (e.type == "grasp" || e.type == "release")
+      out.push_back(e.type + " " + e.text);
+  return out;
+}
+}  // namespace
+
+TEST(LockstepValve, TheStrategyGraspsFromPerceptionAndRegraspsByHalfTurns)
+{
+  // From the scene's ready pose (the wrist camera in front of the valve) and with nothing
+  // grasped: the first attempt perceives the T-bar, plans the approach and the grasp, grasps;
+  // 4 rad to closed are more than the wrist's range, so it regrasps by half turns on the way.
+  sim::SceneConfig scene = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
+  scene.valves[0].rotation_from_closed_rad = 4.0;
+  auto catalog = std::make_shared<PluginCatalog>();
+  addShippedPlugins(*catalog);
+  lockstep::LockstepHostOptions options;
+  options.store = std::make_shared<SqliteExperienceStore>(":memory:");  // the selector learns within the trial
+  std::vector<std::string> robot;
+  options.robot_report = [&](const std::string& line) { robot.push_back(line); };
+  lockstep::LockstepHost host(scene, catalog, options);
+  sim::Simulator& sim = host.simulator();
+  ASSERT_EQ(sim.graspKind(), sim::Simulator::GraspKind::NONE);
+  Tree tree = host.loadTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/needle_valve_tighten_wrist.xml");
+  const NodeStatus status = host.run(tree, 120.0).status;
+  const TaskReport& r = *host.runtime().report("tighten");
+  std::string story;
+  for (const auto& a : r.attempts)
+    story += a.record.strategy + ": " + toStr(a.record.outcome) + " " + a.record.reason + "\n";
+  for (const auto& line : robot)
+    story += "robot: " + line + "\n";
+  for (const auto& e : graspEvents(sim))
+    story += "sim: " + e + "\n";
+  ASSERT_EQ(status, NodeStatus::SUCCESS) << story;
+  EXPECT_TRUE(sim.valve("needle_valve").isTight());
+  EXPECT_EQ(sim.damageEvents(), 0) << story;
+  // Perceived once, the approach planned both ways round, then the straight grasp.
+  ASSERT_GE(robot.size(), 4u) << story;
+  EXPECT_THAT(robot[0], ::testing::StartsWith("perceived needle_valve: handle angle")) << story;
+  EXPECT_THAT(robot[1], ::testing::StartsWith("plan to a tool pose: ")) << story;
+  EXPECT_THAT(robot[3], ::testing::StartsWith("plan Cartesian: ")) << story;
+  // Every regrasp took hold again: the jaws met the bar after turning back by half a turn
+  // (the simulator refuses a head-on grasp whose jaws are off the bar).
+  const auto events = graspEvents(sim);
+  int grasps = 0;
+  for (const auto& e : events)
+  {
+    EXPECT_EQ(e.find("missed"), std::string::npos) << story;
+    grasps += e.rfind("grasp needle_valve head-on", 0) == 0;
+  }
+  EXPECT_GE(grasps, 2) << "4 rad need at least one regrasp: " << story;
+}

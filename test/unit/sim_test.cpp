@@ -70,12 +70,26 @@ struct ValveRig
     sim = std::make_unique<Simulator>(scene);
   }
 
-  /// Moves the tool onto the hub, pointing along the stem, and closes the gripper.
-  void graspHeadOn()
+  /// The tool on the hub, pointing along the stem, its y axis turned `jaw_offset_rad` from the
+  /// handle's bar about the stem (0: the bar between the jaws).
+  Eigen::Isometry3d headOnPose(double jaw_offset_rad = 0.0) const
   {
-    const auto& spec = sim->valveSpec("needle_valve");
+    const Eigen::Isometry3d base_T_world = sim->armBaseWorld().inverse();
+    const Eigen::Vector3d x_tool = -(base_T_world.linear() * sim->valveSpec("needle_valve").axis_world);
+    const Eigen::Vector3d bar = base_T_world.linear() * sim->valveHandleDirectionWorld("needle_valve");
+    const Eigen::Vector3d y_tool =
+        Eigen::AngleAxisd(jaw_offset_rad, x_tool) * (bar - bar.dot(x_tool) * x_tool).normalized();
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.translation() = sim->armBaseWorld().inverse() * spec.hub_world;
+    target.linear().col(0) = x_tool;
+    target.linear().col(1) = y_tool;
+    target.linear().col(2) = x_tool.cross(y_tool);
+    target.translation() = base_T_world * sim->valveSpec("needle_valve").hub_world;
+    return target;
+  }
+
+  /// Moves the tool to `target` and closes the gripper there.
+  void moveAndClose(const Eigen::Isometry3d& target)
+  {
     const auto ik = sim->arm().inverseKinematics(target, sim->q());
     ASSERT_TRUE(ik.converged) << ik.position_error_m;
     ASSERT_EQ(sim->startTrajectory({ { ik.q, 3.0 } }), "");
@@ -83,6 +97,32 @@ struct ValveRig
     ASSERT_EQ(sim->executor().state(), TrajectoryExecutor::State::SUCCEEDED);
     sim->commandGripper(true, 10.0);
     sim->stepFor(0.8);
+  }
+
+  /// The head-on pose, either way round the bar (0 or π), that leaves the wrist roll nearest
+  /// the centre of its range, turned further by `jaw_offset_rad`.
+  Eigen::Isometry3d centredHeadOnPose(double jaw_offset_rad = 0.0) const
+  {
+    double best_q6 = 1e9;
+    Eigen::Isometry3d best = headOnPose(jaw_offset_rad);
+    for (const double flip : { 0.0, M_PI })
+    {
+      const Eigen::Isometry3d pose = headOnPose(flip + jaw_offset_rad);
+      const auto ik = sim->arm().inverseKinematics(pose, sim->q());
+      if (ik.converged && sim->arm().withinLimits(ik.q) && std::fabs(ik.q[5]) < best_q6)
+      {
+        best_q6 = std::fabs(ik.q[5]);
+        best = pose;
+      }
+    }
+    return best;
+  }
+
+  /// Moves the tool onto the hub, pointing along the stem, the bar between the jaws, and
+  /// closes the gripper.
+  void graspHeadOn()
+  {
+    moveAndClose(centredHeadOnPose());
     ASSERT_EQ(sim->graspKind(), Simulator::GraspKind::VALVE_HEAD_ON);
   }
 
@@ -302,6 +342,22 @@ TEST(Simulator, HeadOnTwistTightensTheValveAndTheWristCarriesTheTorque)
   EXPECT_EQ(rig.sim->damageEvents(), 0);
   EXPECT_GT(rig.sim->executor().peak_effort_nm[5], 2.0);
   EXPECT_LT(rig.sim->executor().peak_effort_nm[1], 15.0);
+}
+
+TEST(Simulator, AHeadOnGraspNeedsTheBarBetweenTheJaws)
+{
+  // Turned a quarter turn about the stem, the jaws close across the bar's ends: no grasp.
+  ValveRig across;
+  across.moveAndClose(across.centredHeadOnPose(M_PI / 2));
+  EXPECT_EQ(across.sim->graspKind(), Simulator::GraspKind::NONE);
+  bool missed = false;
+  for (const auto& e : across.sim->events())
+    missed |= e.type == "grasp" && e.text.find("missed: the jaws are") != std::string::npos;
+  EXPECT_TRUE(missed) << "a missed grasp says why";
+  // A little off still grips (within grasp_alignment_tolerance_rad).
+  ValveRig near;
+  near.moveAndClose(near.centredHeadOnPose(0.25));
+  EXPECT_EQ(near.sim->graspKind(), Simulator::GraspKind::VALVE_HEAD_ON);
 }
 
 TEST(Simulator, OverloadIsADamageEventAndStopsTheArm)

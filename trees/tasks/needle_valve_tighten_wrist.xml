@@ -6,20 +6,23 @@
        "Tight" is an effort signature during the strong strategy, as in the paper (found
        empirically: 3.25 N·m on joint6 at 0.15 rad/s is the seat at about 95 % of its
        seating torque plus the arm's own friction and damping).
-       When the wrist runs out of range the strategy regrasps (opens, winds back at
-       0.6 rad/s, which its effort limit allows, closes), as the paper's robot does.
+       The first attempt grasps: perception finds the valve and its T-bar's angle from the
+       wrist camera, the planner plans the approach and the straight grasp, the gripper closes
+       with the bar between its jaws (device="needle_valve"). When the wrist runs out of range
+       the strategy regrasps (opens, winds back by half a turn at 0.6 rad/s, which its effort
+       limit allows, closes), as the paper's robot does.
        Needs the lockstep resources (JointStateSource, DeviceStateSource, ArmMotion,
-       GripperControl):
+       GripperControl, DevicePerception, MotionPlanner):
          build/bin/sim_demo -->
   <BehaviorTree ID="Main">
     <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
       <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
       <Estimator name="rotation" type="adaptive_bt/ValveRotationEstimator" mode="tighten"
                  default_rotation_rad="12.6"/>
-      <Strategy name="fast" type="adaptive_bt/JointTwistStrategy" joint="joint6" direction="-1"
+      <Strategy name="fast" type="adaptive_bt/JointTwistStrategy" device="needle_valve" joint="joint6" direction="-1"
                 speed_rad_s="0.6" twist_rad="0.5" joints="joint6" effort_limits_nm="2.3"
                 nominal_attempt_duration_s="1.0" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
-      <Strategy name="strong" type="adaptive_bt/JointTwistStrategy" joint="joint6" direction="-1"
+      <Strategy name="strong" type="adaptive_bt/JointTwistStrategy" device="needle_valve" joint="joint6" direction="-1"
                 speed_rad_s="0.15" wind_speed_rad_s="0.6" twist_rad="0.5" joints="joint6" effort_limits_nm="4.0"
                 nominal_attempt_duration_s="3.5" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
       <TaskCondition name="valve_tight" type="adaptive_bt/EffortSignatureCondition" joint="joint6"

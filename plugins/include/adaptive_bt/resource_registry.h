@@ -54,6 +54,14 @@ public:
                                (provided.empty() ? std::string(" (it provides none)") : "; provided: " + provided));
   }
 
+  /// The resource of type T shared, or nullptr (for a resource a plugin can do without).
+  template <typename T>
+  std::shared_ptr<T> findShared() const
+  {
+    auto it = resources_.find(std::type_index(typeid(T)));
+    return it == resources_.end() ? nullptr : std::shared_ptr<T>(it->second.ptr, static_cast<T*>(it->second.ptr.get()));
+  }
+
   template <typename T>
   std::shared_ptr<T> getShared(const std::string& who) const
   {

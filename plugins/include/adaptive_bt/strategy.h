@@ -98,6 +98,31 @@ public:
   /// "<name>.<local>": node IDs of this instance.
   std::string nodeId(const std::string& local) const { return name() + "." + local; }
 
+  /// Why the subtree is failing, in words ("the needle_valve was not found: ..."): a node of
+  /// the strategy says so before it returns FAILURE, and the attempt records it as its reason.
+  /// The runtime clears it when an attempt of this strategy starts. Tick thread.
+  void noteFailure(std::string why) { failure_note_ = std::move(why); }
+  const std::string& failureNote() const { return failure_note_; }
+
+  /// A strategy whose subtree first gets hold of the device (approach and grasp, done once per
+  /// grasp, not every attempt) says when that setup is done: the attempt's duration, which the
+  /// selector's time model learns from, then counts from there, so a strategy is not charged
+  /// for the grasp it happened to make first. Tick thread.
+  void noteSetupDone() { setup_done_ = true; }
+  bool takeSetupDone()
+  {
+    const bool done = setup_done_;
+    setup_done_ = false;
+    return done;
+  }
+
+  /// Called by the runtime when an attempt of this strategy starts.
+  void resetAttemptNotes()
+  {
+    failure_note_.clear();
+    setup_done_ = false;
+  }
+
 protected:
   /// Register the subtree's node types (default: none, e.g. when the subtree uses only
   /// built-in or separately loaded nodes).
@@ -110,6 +135,8 @@ protected:
   ParameterRange range_;
 
 private:
+  std::string failure_note_;
+  bool setup_done_ = false;
   std::string kindName() const final { return "strategy"; }
   void onInitialize(const ParameterMap& params, const ResourceRegistry& resources) final
   {

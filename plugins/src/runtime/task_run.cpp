@@ -63,8 +63,8 @@ TaskState TaskRun::estimate(double now_s)
     TaskState s = d.estimator->estimate();
     if (std::isfinite(s.value) && std::isfinite(s.goal))
       return s;
-    error = "estimate() gave a non-finite state (value " + formatDouble(s.value) + ", goal " + formatDouble(s.goal) +
-            ")";
+    error =
+        "estimate() gave a non-finite state (value " + formatDouble(s.value) + ", goal " + formatDouble(s.goal) + ")";
   }
   catch (const std::exception& ex)
   {
@@ -100,8 +100,8 @@ void TaskRun::beginTrial(double now_s, int max_attempts)
     throw RuntimeError("AttemptLoop of task '" + name_ + "': max_attempts must be at least 1, got " +
                        std::to_string(max_attempts));
   const TaskDefinition& d = *definition_;
-  const int max_total = d.spec.max_total_attempts > 0 ? std::max(d.spec.max_total_attempts, max_attempts)
-                                                      : 20 * max_attempts;
+  const int max_total =
+      d.spec.max_total_attempts > 0 ? std::max(d.spec.max_total_attempts, max_attempts) : 20 * max_attempts;
   started_ = true;
   report_ = TaskReport();
   report_.task = name_;
@@ -123,8 +123,7 @@ void TaskRun::beginTrial(double now_s, int max_attempts)
     {
       const RuntimeOptions& o = context_->options;
       store->declareTask(name_, d.spec.state_bin_width, d.joint_names);
-      report_.trial_id =
-          store->beginTrial({ o.run, name_, o.ablation, o.device_instance, o.seed, o.trial_index });
+      report_.trial_id = store->beginTrial({ o.run, name_, o.ablation, o.device_instance, o.seed, o.trial_index });
     }
     catch (const std::exception& ex)
     {
@@ -272,11 +271,13 @@ void TaskRun::startAttempt(double now_s, int strategy_index, double parameter, c
   current_.joint_names = d.joint_names;
   attempt_start_s_ = now_s;
   current_strategy_ = nullptr;
+  setup_end_s_ = kNaN;
   current_limits_.clear();
   current_limit_slots_.clear();
   if (strategy_index >= 0)
   {
-    const Strategy& s = *d.strategies[size_t(strategy_index)];
+    Strategy& s = *d.strategies[size_t(strategy_index)];
+    s.resetAttemptNotes();
     current_strategy_ = &s;
     current_.strategy = d.strategy_names[size_t(strategy_index)];
     current_.params = s.parameters().toString();
@@ -318,6 +319,11 @@ void TaskRun::sample(double now_s)
 {
   if (!in_flight_)
     return;
+  if (current_strategy_ && current_strategy_->takeSetupDone() && std::isnan(setup_end_s_))
+  {
+    setup_end_s_ = now_s;
+    current_.setup_duration_s = now_s - attempt_start_s_;
+  }
   const TaskDefinition& d = *definition_;
   const JointStateReading* reading = context_->joints ? &context_->joints->latest() : nullptr;
   // One sample per new reading: a tick that sees the same reading again adds nothing. Without
@@ -362,7 +368,7 @@ bool TaskRun::check(const NamedCondition& c, double now_s)
   cc.active_strategy = current_strategy_;
   cc.now_s = now_s;
   cc.attempt_elapsed_s = now_s - attempt_start_s_;
-  const bool is_task = c.condition->kind() == ConditionKind::TASK;
+  const bool is_task = c.kind == ConditionKind::TASK;
   ConditionResult result;
   std::string error;
   if (conditions_failed_to_reset_.count(c.name))
@@ -421,23 +427,27 @@ bool TaskRun::checkDone()
   return false;
 }
 
+void TaskRun::stopArm(double now_s)
+{
+  if (!context_->arm)
+    return;
+  try
+  {
+    context_->arm->cancel();
+  }
+  catch (const std::exception& ex)
+  {
+    pluginError("ArmMotion", std::string("cancel() threw: ") + ex.what(), now_s);
+  }
+}
+
 void TaskRun::strategyThrew(const std::string& strategy, const std::string& what, double now_s)
 {
   const int index = definition_->strategyIndex(strategy);
   pluginError(index >= 0 ? definition_->strategies[size_t(index)]->describe() : "strategy '" + strategy + "'", what,
               now_s);
   // Whatever the strategy's own halt did, the arm must not keep moving.
-  if (context_->arm)
-  {
-    try
-    {
-      context_->arm->cancel();
-    }
-    catch (const std::exception& ex)
-    {
-      pluginError("ArmMotion", std::string("cancel() threw: ") + ex.what(), now_s);
-    }
-  }
+  stopArm(now_s);
   if (in_flight_ && !condition_fired_)
   {
     condition_fired_ = true;
@@ -459,7 +469,9 @@ AttemptReport TaskRun::closeAttempt(double now_s)
     a.state_known = false;
   if (!a.state_known)
     a.start_state = a.end_state = kNaN;
-  a.duration_s = now_s - attempt_start_s_;
+  // From the end of the strategy's setup (its approach and grasp), when it had one.
+  a.duration_s = now_s - (std::isnan(setup_end_s_) ? attempt_start_s_ : setup_end_s_);
+  setup_end_s_ = kNaN;
   AttemptReport rep;
   rep.sample_count = a.samples.size();
   rep.record = std::move(a);
@@ -499,6 +511,9 @@ bool TaskRun::endAttempt(double now_s, bool child_succeeded)
       a.outcome = AttemptOutcome::STRATEGY_FAILED;
       a.cause = ReattemptCause::COUNTED;
       a.reason = "strategy '" + a.strategy + "' failed";
+      const int index = definition_->strategyIndex(a.strategy);
+      if (index >= 0 && !definition_->strategies[size_t(index)]->failureNote().empty())
+        a.reason += ": " + definition_->strategies[size_t(index)]->failureNote();
     }
     finished = closeAttempt(now_s);
   }
@@ -571,6 +586,9 @@ void TaskRun::attemptHaltedForStop(double now_s)
 {
   if (!in_flight_)
     return;
+  // The strategy's subtree was just halted; whatever its leaves did on halt, a stop stops the
+  // arm (a strategy whose leaves forget to cancel must not keep it moving).
+  stopArm(now_s);
   current_.outcome = AttemptOutcome::HALTED;
   current_.cause = ReattemptCause::NOT_COUNTED;
   current_.reason = "stopped: " + stop_reason_;
@@ -658,6 +676,18 @@ void TaskRun::commit(double now_s, std::optional<AttemptReport> attempt, const P
     a.samples.shrink_to_fit();
     report_.attempts.push_back(std::move(*attempt));
     report_.counted_attempts = ledger_.countedAttempts();
+  }
+  if (end.ends)
+  {
+    report_.running = false;
+    report_.success = end.success;
+    report_.exit_reason = end.success ? "" : end.reason;
+    report_.end_s = now_s;
+    report_.counted_attempts = ledger_.countedAttempts();
+  }
+  // The state is complete before anyone hears of it.
+  if (attempt)
+  {
     RuntimeEvent ev;
     ev.type = RuntimeEvent::Type::ATTEMPT_ENDED;
     ev.task = name_;
@@ -669,11 +699,6 @@ void TaskRun::commit(double now_s, std::optional<AttemptReport> attempt, const P
   }
   if (end.ends)
   {
-    report_.running = false;
-    report_.success = end.success;
-    report_.exit_reason = end.success ? "" : end.reason;
-    report_.end_s = now_s;
-    report_.counted_attempts = ledger_.countedAttempts();
     RuntimeEvent ev;
     ev.type = RuntimeEvent::Type::TASK_ENDED;
     ev.task = name_;

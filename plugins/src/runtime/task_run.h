@@ -3,6 +3,7 @@
 // Private to the runtime: what one adaptive task is (its definition, resolved to plugin
 // instances) and its run state, which the task's nodes are bound to when they are built.
 
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
@@ -32,10 +33,27 @@ struct RuntimeContext
   const JointStateSource* joints = nullptr;
   ArmMotion* arm = nullptr;
 
-  void emit(const RuntimeEvent& event) const
+  /// Hands an event to the host's sink. A sink that throws (a publisher at shutdown, say)
+  /// must not leave a task half-updated or escape the tick: the event is dropped, with a
+  /// line on stderr (there is nobody else to tell).
+  void emit(const RuntimeEvent& event) const noexcept
   {
-    if (sink)
+    if (!sink)
+      return;
+    try
+    {
       sink(event);
+    }
+    catch (const std::exception& ex)
+    {
+      std::fprintf(stderr, "adaptive_bt: the runtime event sink threw on a %s event of task '%s': %s\n",
+                   toStr(event.type), event.task.c_str(), ex.what());
+    }
+    catch (...)
+    {
+      std::fprintf(stderr, "adaptive_bt: the runtime event sink threw on a %s event of task '%s'\n", toStr(event.type),
+                   event.task.c_str());
+    }
   }
 };
 
@@ -43,6 +61,8 @@ struct NamedCondition
 {
   std::string name;
   std::shared_ptr<Condition> condition;
+  /// condition->kind(), asked once when the node is built (not on every check).
+  ConditionKind kind = ConditionKind::STRATEGY;
 };
 
 /// A task resolved to its plugin instances (the result of loading an <AdaptiveTask>).
@@ -73,6 +93,8 @@ public:
   void define(std::shared_ptr<const TaskDefinition> definition) { definition_ = std::move(definition); }
   bool isDefined() const { return definition_ != nullptr; }
   const TaskDefinition& definition() const { return *definition_; }
+  /// The definition itself (null when not defined), to restore it when a reload is undone.
+  const std::shared_ptr<const TaskDefinition>& sharedDefinition() const { return definition_; }
   const TaskReport& report() const { return report_; }
   bool running() const { return report_.running; }
   /// A trial of this task began at least once (the report means something).
@@ -88,6 +110,8 @@ public:
   /// The loop was halted from outside: the attempt in flight is recorded as halted.
   void halted(double now_s);
   bool requestStop(const std::string& reason, double now_s);
+  /// Cancels the arm's motion (an exception from cancel() becomes a PLUGIN_ERROR event).
+  void stopArm(double now_s);
   bool stopRequested() const { return stop_requested_; }
   /// The loop halted the attempt for a stop: the attempt in flight ends as halted, not counted
   /// (it is written together with the trial's result by endStopped()).
@@ -159,7 +183,8 @@ private:
   // The attempt in flight.
   bool in_flight_ = false;
   AttemptRecord current_;
-  const Strategy* current_strategy_ = nullptr;
+  Strategy* current_strategy_ = nullptr;
+  double setup_end_s_ = std::numeric_limits<double>::quiet_NaN();  ///< when the strategy's setup ended
   std::vector<JointEffortLimit> current_limits_;
   std::vector<int> current_limit_slots_;  ///< index of each limit's joint in joint_names
   double attempt_start_s_ = 0.0;

@@ -2,48 +2,12 @@
 
 #include <stdexcept>
 
+#include "adaptive_bt/sim/device_frame.h"
+
 namespace adaptive_bt::sim
 {
 namespace
 {
-/// A unit vector perpendicular to `z`, as near to `preferred` as possible; empty when the
-/// two are (nearly) parallel.
-bool perpendicularTowards(const Eigen::Vector3d& z, const Eigen::Vector3d& preferred, Eigen::Vector3d& out)
-{
-  const Eigen::Vector3d p = preferred - preferred.dot(z) * z;
-  if (p.norm() < 1e-6)
-    return false;
-  out = p.normalized();
-  return true;
-}
-
-Eigen::Isometry3d deviceFrame(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
-                              const std::vector<AprilTagSpec>& tags)
-{
-  const Eigen::Vector3d z = axis.normalized();
-  Eigen::Vector3d x;
-  bool ok = !tags.empty() && perpendicularTowards(z, tags.front().pose_world.linear().col(0), x);
-  if (!ok)
-    ok = perpendicularTowards(z, Eigen::Vector3d::UnitZ(), x);
-  if (!ok)
-    perpendicularTowards(z, Eigen::Vector3d::UnitX(), x);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear().col(0) = x;
-  t.linear().col(1) = z.cross(x);
-  t.linear().col(2) = z;
-  t.translation() = origin;
-  return t;
-}
-
-std::vector<AprilTagSpec> tagsOf(const SceneConfig& scene, const std::string& device)
-{
-  std::vector<AprilTagSpec> out;
-  for (const auto& tag : scene.tags)
-    if (tag.attached_to == device)
-      out.push_back(tag);
-  return out;
-}
-
 double wallDepth(const SceneDevice& d)
 {
   if (d.tags.empty())
@@ -61,8 +25,8 @@ std::vector<SceneDevice> sceneDevices(const SceneConfig& scene)
     SceneDevice d;
     d.name = v.params.name;
     d.kind = SceneDevice::Kind::VALVE;
-    d.tags = tagsOf(scene, d.name);
-    d.world_T_device = deviceFrame(v.hub_world, v.axis_world, d.tags);
+    d.tags = tagsAttachedTo(scene, d.name);
+    d.world_T_device = deviceFrameWorld(v.hub_world, v.axis_world, d.tags);
     d.handle.kind =
         v.params.handle == "handwheel" ? perception::HandleModel::Kind::WHEEL : perception::HandleModel::Kind::T_BAR;
     d.handle.radius_m = v.params.handle_radius_m;
@@ -90,8 +54,8 @@ std::vector<SceneDevice> sceneDevices(const SceneConfig& scene)
     SceneDevice d;
     d.name = e.params.name;
     d.kind = SceneDevice::Kind::ESTOP;
-    d.tags = tagsOf(scene, d.name);
-    d.world_T_device = deviceFrame(e.cap_world, e.axis_out_world, d.tags);
+    d.tags = tagsAttachedTo(scene, d.name);
+    d.world_T_device = deviceFrameWorld(e.cap_world, e.axis_out_world, d.tags);
     d.head_radius_m = 0.5 * e.params.head_dia_m;
     d.body_half_m = { 0.03, 0.03 };  // the 60 × 60 mm station (SIM_PARAMS §2.1)
     d.body_depth_m = 0.025;

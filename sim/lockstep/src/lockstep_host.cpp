@@ -1,7 +1,11 @@
 #include "adaptive_bt/lockstep/lockstep_host.h"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 
+#include "adaptive_bt/lockstep/reporting_device_perception.h"
+#include "adaptive_bt/lockstep/reporting_motion_planner.h"
 #include "adaptive_bt/lockstep/sim_arm_motion.h"
 #include "adaptive_bt/lockstep/sim_base_motion.h"
 #include "adaptive_bt/lockstep/sim_clock.h"
@@ -32,10 +36,17 @@ LockstepHost::LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginC
   resources_->add<ArmMotion>(std::make_shared<SimArmMotion>(sim_));
   resources_->add<GripperControl>(std::make_shared<SimGripper>(sim_));
   resources_->add<BaseMotion>(std::make_shared<SimBaseMotion>(sim_));
-  resources_->add<MotionPlanner>(std::make_shared<SimMotionPlanner>(sim_));
+  std::shared_ptr<MotionPlanner> planner = std::make_shared<SimMotionPlanner>(sim_);
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
   perception_ = std::make_shared<SimDevicePerception>(sim_);
-  resources_->add<DevicePerception>(perception_);
+  std::shared_ptr<DevicePerception> perception = perception_;
+  if (options.robot_report)
+  {
+    planner = std::make_shared<ReportingMotionPlanner>(planner, options.robot_report);
+    perception = std::make_shared<ReportingDevicePerception>(perception, options.robot_report);
+  }
+  resources_->add<MotionPlanner>(planner);
+  resources_->add<DevicePerception>(perception);
 
   runtime_ = std::make_unique<AdaptiveRuntime>(resources_, std::move(catalog), std::move(options.store));
   runtime_->setOptions(options.runtime);
@@ -76,10 +87,25 @@ LockstepHost::RunResult LockstepHost::run(Tree& tree, double limit_s)
 
 bool LockstepHost::graspValveHubHeadOn(const std::string& valve, double move_time_s)
 {
-  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.translation() = sim_->armBaseWorld().inverse() * sim_->valveSpec(valve).hub_world;
-  const auto ik = sim_->arm().inverseKinematics(target, sim_->q());
-  if (!ik.converged || !sim_->startTrajectory({ { ik.q, move_time_s } }).empty())
+  // The tool along the stem into the valve, the handle's bar between the jaws (along the tool's
+  // y). Both ways round grip a T-bar; take the one that leaves the wrist roll nearer its centre.
+  const Eigen::Isometry3d base_T_world = sim_->armBaseWorld().inverse();
+  const Eigen::Vector3d x_tool = -(base_T_world.linear() * sim_->valveSpec(valve).axis_world).normalized();
+  const Eigen::Vector3d bar = base_T_world.linear() * sim_->valveHandleDirectionWorld(valve);
+  std::optional<Eigen::VectorXd> best;
+  for (const double sign : { 1.0, -1.0 })
+  {
+    const Eigen::Vector3d y_tool = (sign * (bar - bar.dot(x_tool) * x_tool)).normalized();
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.linear().col(0) = x_tool;
+    target.linear().col(1) = y_tool;
+    target.linear().col(2) = x_tool.cross(y_tool);
+    target.translation() = base_T_world * sim_->valveSpec(valve).hub_world;
+    const auto ik = sim_->arm().inverseKinematics(target, sim_->q());
+    if (ik.converged && sim_->arm().withinLimits(ik.q) && (!best || std::fabs(ik.q[5]) < std::fabs((*best)[5])))
+      best = ik.q;
+  }
+  if (!best || !sim_->startTrajectory({ { *best, move_time_s } }).empty())
     return false;
   // The arm arrives a little after the setpoint (servo lag); the gripper then takes ~0.8 s.
   sim_->stepFor(move_time_s + 0.2);

@@ -74,7 +74,10 @@ struct AttemptRecord
   std::string reason;    ///< human-readable
   ReattemptCause cause = ReattemptCause::COUNTED;
   double started_at_s = 0.0;  ///< clock time at the start
-  double duration_s = 0.0;
+  /// Of it, the strategy's setup (approach and grasp, Strategy::noteSetupDone); not stored.
+  /// duration_s counts from the end of the setup.
+  double setup_duration_s = 0.0;
+  double duration_s = 0.0;  ///< from the start (or the end of the setup) to the end
   std::vector<std::string> joint_names;
   std::vector<EffortSample> samples;
 };

@@ -123,6 +123,10 @@ struct SceneConfig
   double servo_gain_per_s = 40.0;           ///< position-error gain of the joint servo
   double acceleration_limit_rad_s2 = 15.0;  ///< per joint (an estimate; the SDK gives none)
   double grasp_tolerance_m = 0.015;
+  /// A head-on grasp of a T-bar or a wheel's spoke needs the bar between the jaws: the jaws
+  /// close along the tool's z, so the bar must lie along the tool's y within this angle
+  /// (modulo the handle's symmetry). Past it a jaw lands on the bar's end or misses it.
+  double grasp_alignment_tolerance_rad = 0.35;
   double jaw_lever_m = 0.055;  ///< gripper torque -> fingertip force
   /// When a trajectory counts as arrived (tolerance, settle timeout); see TrajectoryExecutor.
   ArrivalCriteria trajectory_arrival;
@@ -228,6 +232,10 @@ public:
   EStop& estop(const std::string& name);
   GroceryItem& item(const std::string& name);
   const ValveSpec& valveSpec(const std::string& name) const;
+  /// The valve's frame in the world (device_frame.h: +z its axis, +x its handle at angle 0).
+  const Eigen::Isometry3d& valveFrameWorld(const std::string& name) const;
+  /// The world direction of the valve's handle now.
+  Eigen::Vector3d valveHandleDirectionWorld(const std::string& name) const;
   const EStopSpec& estopSpec(const std::string& name) const;
 
   // Faults and events ----------------------------------------------------------------------
@@ -268,6 +276,7 @@ private:
   CompliantBase base_;
   TrajectoryExecutor executor_;
   std::vector<Valve> valves_;
+  std::vector<Eigen::Isometry3d> valve_frames_world_;  ///< per valve, fixed
   std::vector<EStop> estops_;
   std::vector<GroceryItem> items_;
   std::mt19937_64 rng_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,9 @@ struct LockstepHostOptions
   std::shared_ptr<ExperienceStore> store;
   /// Scope of the records and what the selector may see.
   RuntimeOptions runtime;
+  /// When set, one line per perception answer and per plan (ReportingDevicePerception,
+  /// ReportingMotionPlanner): what the robot saw and planned.
+  std::function<void(const std::string&)> robot_report;
 };
 
 /// The simulator behind the robot interfaces, in one process and in lockstep (ARCHITECTURE §5):

@@ -8,9 +8,18 @@
 
 namespace adaptive_bt::lockstep
 {
-/// One device of the simulator as a DeviceStateSource: a valve's handle rotation (closing
-/// positive) or an e-stop's stroke and latch, stamped with the simulated time. Throws
-/// std::out_of_range naming the device when the scene has no valve or e-stop of that name.
+/// One device of the simulator as a DeviceStateSource, stamped with the simulated time.
+///
+/// A valve's rotation (closing positive, unwrapped) is measured the way the robot can: through
+/// the grasped wrist. While the gripper holds the valve, the tool's rotation about the valve's
+/// axis between two joint-state readings — forward kinematics of the *measured* joint angles,
+/// noise included — is the handle's; while it does not, the reading stays where it was (a
+/// camera can tell the handle's angle only modulo its symmetry, so it cannot unwrap it). The
+/// simulator's own valve angle is never read. An e-stop's stroke and latch still come from the
+/// simulator (issue 10 measures them from the end-effector along the button's axis).
+///
+/// Throws std::invalid_argument naming the device and the scene's valves and e-stops when the
+/// scene has neither of that name.
 class SimDeviceStateSource : public DeviceStateSource
 {
 public:
@@ -18,9 +27,17 @@ public:
   DeviceReading latest() const override;
 
 private:
+  void trackValve() const;
+
   std::shared_ptr<sim::Simulator> sim_;
   std::string device_;
   bool is_valve_ = false;
+  Eigen::Vector3d valve_axis_base_ = Eigen::Vector3d::UnitZ();
+  // The wrist tracking (latest() is called on the tick thread; one update per new reading).
+  mutable double tracked_stamp_s_ = -1.0;
+  mutable bool holding_ = false;
+  mutable Eigen::Quaterniond last_tool_ = Eigen::Quaterniond::Identity();
+  mutable double rotation_rad_ = 0.0;
 };
 
 }  // namespace adaptive_bt::lockstep

@@ -1,0 +1,215 @@
+#include "head_on_grasp_node.h"
+
+#include <cmath>
+
+#include "adaptive_bt/strategies/joint_twist_strategy.h"
+
+namespace adaptive_bt::strategies
+{
+HeadOnGraspNode::HeadOnGraspNode(const std::string& name, const NodeConfig& config, JointTwistStrategy* owner)
+    : StatefulActionNode(name, config), owner_(owner)
+{
+}
+
+NodeStatus HeadOnGraspNode::onStart()
+{
+  if (!owner_->hasSetup() || owner_->gripper().isGrasping())
+    return NodeStatus::SUCCESS;
+  owner_->gripper().command(false, owner_->gripEffortNm());
+  phase_ = Phase::OPENING;
+  settle_ = 0;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus HeadOnGraspNode::fail(const std::string& why)
+{
+  owner_->noteFailure(why);
+  return NodeStatus::FAILURE;
+}
+
+bool HeadOnGraspNode::settled(double position)
+{
+  settle_ = std::fabs(position - last_position_) < 1e-9 ? settle_ + 1 : 0;
+  last_position_ = position;
+  return settle_ >= 5;
+}
+
+Eigen::Isometry3d HeadOnGraspNode::graspPose(double bar_sign) const
+{
+  const Eigen::Matrix3d device = observation_.pose_base.linear();
+  const Eigen::Vector3d x_tool = -device.col(2);  // into the valve, along its stem
+  const double a = observation_.handle_angle_rad;
+  const Eigen::Vector3d bar = device * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  const Eigen::Vector3d y_tool = (bar_sign * (bar - bar.dot(x_tool) * x_tool)).normalized();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = x_tool;
+  pose.linear().col(1) = y_tool;
+  pose.linear().col(2) = x_tool.cross(y_tool);
+  pose.translation() = observation_.pose_base.translation();
+  return pose;
+}
+
+NodeStatus HeadOnGraspNode::requestApproachPlan()
+{
+  Candidate& c = candidates_[planning_];
+  Eigen::Isometry3d pre_grasp = graspPose(c.bar_sign);
+  pre_grasp.translation() -= owner_->approachOffsetM() * pre_grasp.linear().col(0);
+  MotionPlanRequest request;
+  request.kind = MotionPlanRequest::Kind::TO_TOOL_POSE;
+  request.goal_tool_pose = pre_grasp;
+  request.speed_factor = owner_->approachSpeedFactor();
+  const std::string why = owner_->planner().request(request);
+  if (!why.empty())
+    return fail("cannot plan the approach to " + owner_->device() + ": " + why);
+  phase_ = Phase::PLANNING_APPROACH;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus HeadOnGraspNode::startBestApproach()
+{
+  const Candidate* best = nullptr;
+  for (const Candidate& c : candidates_)
+    if (c.room_rad >= 0.0 && (!best || c.room_rad > best->room_rad))
+      best = &c;
+  if (!best)
+    return fail("no approach to " + owner_->device() + " was found:" + plan_failures_);
+  const std::string why = owner_->arm().start(best->plan.positions, best->plan.times_from_start_s);
+  if (!why.empty())
+    return fail("the arm refused the approach: " + why);
+  // Keep the chosen side for the grasp.
+  const double sign = best->bar_sign;
+  candidates_ = { Candidate { sign, {}, 0.0 } };
+  phase_ = Phase::APPROACHING;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus HeadOnGraspNode::onRunning()
+{
+  DevicePerception& perception = owner_->perception();
+  MotionPlanner& planner = owner_->planner();
+  ArmMotion& arm = owner_->arm();
+  GripperControl& gripper = owner_->gripper();
+  switch (phase_)
+  {
+    case Phase::OPENING:
+    {
+      if (!settled(gripper.position()))
+        return NodeStatus::RUNNING;
+      const std::string why = perception.request(owner_->device());
+      if (!why.empty())
+        return fail("cannot perceive " + owner_->device() + ": " + why);
+      phase_ = Phase::PERCEIVING;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::PERCEIVING:
+      switch (perception.state())
+      {
+        case DevicePerception::State::PENDING:
+        case DevicePerception::State::IDLE:
+          return NodeStatus::RUNNING;
+        case DevicePerception::State::SUCCEEDED:
+          break;
+        default:
+          return fail(owner_->device() + " was not found: " + perception.result().message);
+      }
+      observation_ = perception.result();
+      if (observation_.quality < owner_->minPerceptionQuality())
+        return fail(owner_->device() + " was found with quality " + std::to_string(observation_.quality) +
+                    ", below the " + std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
+      if (!(observation_.handle_symmetry_rad > 0.0))
+        return fail(owner_->device() + "'s handle angle was not measured: " + observation_.message);
+      owner_->rememberObservation(observation_);
+      candidates_ = { Candidate { 1.0, {}, -1.0 }, Candidate { -1.0, {}, -1.0 } };
+      planning_ = 0;
+      plan_failures_.clear();
+      return requestApproachPlan();
+    case Phase::PLANNING_APPROACH:
+    {
+      const MotionPlanner::State state = planner.state();
+      if (state == MotionPlanner::State::PLANNING)
+        return NodeStatus::RUNNING;
+      Candidate& c = candidates_[planning_];
+      if (state == MotionPlanner::State::SUCCEEDED && !planner.result().positions.empty())
+      {
+        c.plan = planner.result();
+        c.room_rad = std::max(0.0, owner_->roomToTwist(c.plan.positions.back()));
+      }
+      else
+        plan_failures_ += std::string(" (") + (c.bar_sign > 0 ? "one way round" : "the other way round") + ": " +
+                          planner.result().message + ")";
+      if (++planning_ < candidates_.size())
+        return requestApproachPlan();
+      return startBestApproach();
+    }
+    case Phase::APPROACHING:
+    {
+      const MotionStatus st = arm.status();
+      if (st.state == MotionStatus::State::RUNNING)
+        return NodeStatus::RUNNING;
+      if (st.state != MotionStatus::State::SUCCEEDED)
+        return fail("the approach to " + owner_->device() + " did not arrive: " + st.message);
+      MotionPlanRequest request;
+      request.kind = MotionPlanRequest::Kind::CARTESIAN;
+      request.waypoints = { graspPose(candidates_.front().bar_sign) };
+      request.linear_speed_m_s = owner_->graspSpeedMS();
+      request.allowed_contact = owner_->device();
+      const std::string why = planner.request(request);
+      if (!why.empty())
+        return fail("cannot plan the grasp of " + owner_->device() + ": " + why);
+      phase_ = Phase::PLANNING_GRASP;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::PLANNING_GRASP:
+    {
+      const MotionPlanner::State state = planner.state();
+      if (state == MotionPlanner::State::PLANNING)
+        return NodeStatus::RUNNING;
+      if (state != MotionPlanner::State::SUCCEEDED)
+        return fail("no straight grasp of " + owner_->device() + ": " + planner.result().message);
+      const std::string why = arm.start(planner.result().positions, planner.result().times_from_start_s);
+      if (!why.empty())
+        return fail("the arm refused the grasp motion: " + why);
+      phase_ = Phase::GRASPING;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::GRASPING:
+    {
+      const MotionStatus st = arm.status();
+      if (st.state == MotionStatus::State::RUNNING)
+        return NodeStatus::RUNNING;
+      if (st.state != MotionStatus::State::SUCCEEDED)
+        return fail("the grasp motion did not arrive: " + st.message);
+      gripper.command(true, owner_->gripEffortNm());
+      phase_ = Phase::CLOSING;
+      settle_ = 0;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::CLOSING:
+      if (!settled(gripper.position()))
+        return NodeStatus::RUNNING;
+      if (!gripper.isGrasping())
+        return fail("the gripper closed on nothing at " + owner_->device() + "'s hub");
+      owner_->noteSetupDone();
+      return NodeStatus::SUCCESS;
+  }
+  return NodeStatus::FAILURE;
+}
+
+void HeadOnGraspNode::onHalted()
+{
+  switch (phase_)
+  {
+    case Phase::PERCEIVING:
+      owner_->perception().cancel();
+      break;
+    case Phase::PLANNING_APPROACH:
+    case Phase::PLANNING_GRASP:
+      owner_->planner().cancel();
+      break;
+    default:
+      break;
+  }
+  owner_->arm().cancel();
+}
+
+}  // namespace adaptive_bt::strategies
