@@ -170,6 +170,9 @@ function(abt_plugin_library name)
     add_library(adaptive_bt_${name} SHARED ${exports})
     target_include_directories(adaptive_bt_${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     target_link_libraries(adaptive_bt_${name} PRIVATE adaptive_bt_${name}_classes ${catkin_LIBRARIES})
+    # Everything a plugin library uses must be linked into it or into what it links: a symbol
+    # left for the loading process to provide would fail at dlopen, far from its cause.
+    target_link_options(adaptive_bt_${name} PRIVATE -Wl,--no-undefined)
   endif()
   set(ABT_SHIPPED_LIBRARIES ${ABT_SHIPPED_LIBRARIES} adaptive_bt_${name} PARENT_SCOPE)
 endfunction()

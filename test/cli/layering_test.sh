@@ -26,7 +26,7 @@ forbid "the simulator is ROS-free and knows nothing of the plugin API" "$ROS|ada
 forbid "the simulator itself has no OpenCV or apriltag (the camera library beside it does)" "$HEAVY" sim/include sim/src
 forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/include
 forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/src/runtime
-forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
+forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep|runtime|planning|perception|sim_camera)/|adaptive_bt/(shipped_plugins|adaptive_runtime|runtime_event)\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
 forbid "the lockstep host names no shipped plugin and no ROS" "$ROS|$SHIPPED" sim/lockstep
 forbid "the planning library is ROS-free and stands on the API and the simulator's models" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime)/|adaptive_bt/(adaptive_runtime|strategy|condition|plugin_base|plugin_catalog|robot_resources)\.h" planning
 forbid "OMPL and FCL are private to the planning library" "ompl/|fcl/" core sim plugins conditions strategies nodelets tools planning/include sim/lockstep
