@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include "adaptive_bt/core/builtin_nodes.h"
 #include "adaptive_bt/core/xml_document.h"
@@ -11,8 +12,52 @@
 namespace adaptive_bt
 {
 Tree::Tree() = default;
-Tree::Tree(Tree&&) noexcept = default;
-Tree& Tree::operator=(Tree&&) noexcept = default;
+// Written out: a defaulted move left the moved-from tree's root_ pointing into the nodes it
+// gave away, so its destructor halted freed nodes; and a defaulted move assignment would
+// release the old tree's keep-alives (its plugins' libraries) before destroying its nodes.
+Tree::Tree(Tree&& other) noexcept
+    : keep_alive_(std::move(other.keep_alive_)),
+      clock_(std::move(other.clock_)),
+      context_(std::move(other.context_)),
+      manifests_(std::move(other.manifests_)),
+      blackboards_(std::move(other.blackboards_)),
+      nodes_(std::move(other.nodes_)),
+      root_(std::exchange(other.root_, nullptr)),
+      root_blackboard_(std::move(other.root_blackboard_)),
+      main_tree_id_(std::move(other.main_tree_id_)),
+      wake_up_budget_(other.wake_up_budget_),
+      budget_warned_node_(std::exchange(other.budget_warned_node_, nullptr)),
+      budget_spent_in_a_row_(std::exchange(other.budget_spent_in_a_row_, 0)),
+      log_sink_(std::move(other.log_sink_))
+{
+}
+
+Tree& Tree::operator=(Tree&& other) noexcept
+{
+  if (this == &other)
+    return *this;
+  Tree taken(std::move(other));
+  swapContents(taken);
+  return *this;  // `taken` now holds the old tree: destroyed as any tree is (halted, nodes first)
+}
+
+void Tree::swapContents(Tree& o) noexcept
+{
+  using std::swap;
+  swap(keep_alive_, o.keep_alive_);
+  swap(clock_, o.clock_);
+  swap(context_, o.context_);
+  swap(manifests_, o.manifests_);
+  swap(blackboards_, o.blackboards_);
+  swap(nodes_, o.nodes_);
+  swap(root_, o.root_);
+  swap(root_blackboard_, o.root_blackboard_);
+  swap(main_tree_id_, o.main_tree_id_);
+  swap(wake_up_budget_, o.wake_up_budget_);
+  swap(budget_warned_node_, o.budget_warned_node_);
+  swap(budget_spent_in_a_row_, o.budget_spent_in_a_row_);
+  swap(log_sink_, o.log_sink_);
+}
 
 Tree::~Tree()
 {

@@ -106,3 +106,28 @@ TEST(TreeStateObserver, LeavesTheSlotToAnObserverAttachedAfterIt)
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
   EXPECT_GT(counter.changes, 0) << "the observer's destructor detached an observer it did not attach";
 }
+
+// Moving trees (the executor keeps one per goal and replaces it): nothing is halted twice or
+// after it was destroyed, and a replaced running tree is halted first.
+TEST(TreeMove, AMovedFromTreeHaltsNothingAndAReplacedRunningTreeIsHalted)
+{
+  NodeFactory factory;
+  TestEventRecorder events;
+  registerTestLeaves(factory, &events);
+  const char* xml =
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><TestAction name="long" script="R"/></BehaviorTree></root>)";
+  {
+    Tree first = factory.createTreeFromText(xml);
+    EXPECT_EQ(first.tickExactlyOnce(), NodeStatus::RUNNING);
+    Tree moved = std::move(first);
+    events.take();
+  }  // `moved` is destroyed (halting its running action) before `first`, which owns nothing now
+  EXPECT_EQ(events.take(), "halt(long)");
+
+  Tree running = factory.createTreeFromText(xml);
+  EXPECT_EQ(running.tickExactlyOnce(), NodeStatus::RUNNING);
+  events.take();
+  running = factory.createTreeFromText(xml);
+  EXPECT_EQ(events.take(), "halt(long)") << "the replaced tree's running action was not halted";
+  EXPECT_EQ(running.tickExactlyOnce(), NodeStatus::RUNNING);
+}

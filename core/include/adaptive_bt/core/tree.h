@@ -107,6 +107,7 @@ private:
   NodeStatus tickRoot(TickOption option, std::chrono::milliseconds sleep_time);
   NodeStatus tickRootNode();
   void reportSpentWakeUpBudget() const;
+  void swapContents(Tree& other) noexcept;
 
   // Destroyed last: shared libraries whose code the nodes run (plugins).
   std::vector<std::shared_ptr<void>> keep_alive_;
