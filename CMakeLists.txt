@@ -31,16 +31,17 @@ endif()
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
     sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
-  add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg)
-  add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action)
-  generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
+  add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg DetectedTag.msg PerceivedDevice.msg)
+  add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action
+    PerceiveDevice.action PlanMotion.action)
+  generate_messages(DEPENDENCIES std_msgs actionlib_msgs geometry_msgs)
   # What an integrator's package links: the engine, the experience store and the adaptive
   # runtime (the plugin API is header-only). Plugin libraries are not listed: pluginlib loads and
   # unloads them, so nobody may link them.
   catkin_package(
     INCLUDE_DIRS core/include plugins/include
     LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime
-    CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs message_runtime)
+    CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs geometry_msgs message_runtime)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 else()
   set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -112,7 +113,8 @@ add_library(adaptive_bt_perception
 target_include_directories(adaptive_bt_perception PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/perception/include>)
 target_link_libraries(adaptive_bt_perception PUBLIC adaptive_bt_api PRIVATE apriltag::apriltag abt_opencv)
 
-add_library(adaptive_bt_sim_camera sim/camera/src/camera_scene.cpp sim/camera/src/wrist_camera_renderer.cpp)
+add_library(adaptive_bt_sim_camera sim/camera/src/camera_scene.cpp sim/camera/src/scene_perceiver.cpp
+  sim/camera/src/wrist_camera_renderer.cpp)
 target_include_directories(adaptive_bt_sim_camera PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/camera/include>)
 target_link_libraries(adaptive_bt_sim_camera PUBLIC adaptive_bt_sim adaptive_bt_perception PRIVATE apriltag::apriltag abt_opencv)
 
@@ -208,6 +210,7 @@ add_library(adaptive_bt_planning
   planning/src/joint_space_planner.cpp
   planning/src/path_timing.cpp
   planning/src/planning_engine.cpp
+  planning/src/request_validation.cpp
   planning/src/robot_geometry.cpp
   planning/src/scene_geometry.cpp)
 target_include_directories(adaptive_bt_planning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/planning/include>)
@@ -241,10 +244,27 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   target_include_directories(adaptive_bt_plugin_loader PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/loader/include>)
   target_link_libraries(adaptive_bt_plugin_loader PUBLIC adaptive_bt_api ${catkin_LIBRARIES})
 
-  # The hardware nodelet (and the simulator as its Hardware backend), loaded into a manager.
-  add_library(adaptive_bt_nodelets nodelets/hardware/hardware_nodelet.cpp nodelets/hardware/sim_hardware.cpp)
+  # The robot interfaces under ROS (RosDevicePerception, RosMotionPlanner: actionlib clients of
+  # the nodelets below) and the message conversions both sides share.
+  add_library(adaptive_bt_ros_clients
+    nodelets/clients/src/ros_conversions.cpp
+    nodelets/clients/src/ros_device_perception.cpp
+    nodelets/clients/src/ros_motion_planner.cpp)
+  target_include_directories(adaptive_bt_ros_clients PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodelets/clients/include> ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(adaptive_bt_ros_clients PUBLIC adaptive_bt_api adaptive_bt_planning ${catkin_LIBRARIES})
+  add_dependencies(adaptive_bt_ros_clients ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+  # The hardware (and the simulator as its Hardware backend), perception and planning nodelets,
+  # loaded into a manager.
+  add_library(adaptive_bt_nodelets
+    nodelets/hardware/hardware_nodelet.cpp
+    nodelets/hardware/sim_camera_exposure.cpp
+    nodelets/hardware/sim_hardware.cpp
+    nodelets/perception/perception_nodelet.cpp
+    nodelets/planning/planning_nodelet.cpp)
   target_include_directories(adaptive_bt_nodelets PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
-  target_link_libraries(adaptive_bt_nodelets adaptive_bt_lockstep ${catkin_LIBRARIES})
+  target_link_libraries(adaptive_bt_nodelets adaptive_bt_lockstep adaptive_bt_ros_clients ${catkin_LIBRARIES})
   add_dependencies(adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
   # Tools load every plugin, ours included, through pluginlib, as an integrator's would be.
@@ -442,6 +462,19 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
         FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}" TIMEOUT 300)
     endforeach()
 
+    # The hardware, perception and planning nodelets in one manager, driven through the ROS
+    # robot interfaces (test/rostest/): perception and the pre-grasp pose; planning's preemption.
+    foreach(ros_case perception_planning planning_cancel)
+      add_rostest_gtest(${ros_case}_rostest test/rostest/${ros_case}.test test/rostest/${ros_case}_rostest.cpp)
+      target_include_directories(${ros_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include
+        ${CMAKE_CURRENT_SOURCE_DIR}/test/integration)
+      target_link_libraries(${ros_case}_rostest adaptive_bt_ros_clients adaptive_bt_sim_camera ${catkin_LIBRARIES}
+        GTest::gtest)
+      add_dependencies(${ros_case}_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+      set_tests_properties(_ctest_adaptive_bt_rostest_test_rostest_${ros_case}.test PROPERTIES
+        ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+    endforeach()
+
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
     target_link_libraries(plugin_rostest adaptive_bt_runtime adaptive_bt_plugin_loader GTest::gtest)
@@ -498,7 +531,8 @@ endif()
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # Plugin libraries go where plugin_description.xml's "lib/lib<name>" finds them.
   install(TARGETS adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime adaptive_bt_plugin_loader adaptive_bt_sim
-    adaptive_bt_perception adaptive_bt_sim_camera adaptive_bt_planning adaptive_bt_lockstep adaptive_bt_nodelets ${ABT_SHIPPED_LIBRARIES}
+    adaptive_bt_perception adaptive_bt_sim_camera adaptive_bt_planning adaptive_bt_lockstep adaptive_bt_nodelets
+    adaptive_bt_ros_clients ${ABT_SHIPPED_LIBRARIES}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -48,7 +48,13 @@
     <description>Runs a Hardware backend at its control rate and serves joint states, tf, /clock and the arm, gripper and base actions.</description>
   </class>
   <class name="adaptive_bt/SimHardware" type="adaptive_bt::nodelets::SimHardware" base_class_type="adaptive_bt::Hardware">
-    <description>The simulated Z1 on its quadruped base, with devices and objects from a scene YAML, as Hardware.</description>
+    <description>The simulated Z1 on its quadruped base, with devices, objects and the wrist camera from a scene YAML, as Hardware.</description>
+  </class>
+  <class name="adaptive_bt/PerceptionNodelet" type="adaptive_bt::nodelets::PerceptionNodelet" base_class_type="nodelet::Nodelet">
+    <description>Perceives a device's pose and handle angle in the wrist camera's next image on request (the perceive_device action), and broadcasts its tags through tf.</description>
+  </class>
+  <class name="adaptive_bt/PlanningNodelet" type="adaptive_bt::nodelets::PlanningNodelet" base_class_type="nodelet::Nodelet">
+    <description>Plans collision-free joint-space and Cartesian arm motions on request (the plan_motion action), on a worker thread, preemptable.</description>
   </class>
 </library>
 </class_libraries>

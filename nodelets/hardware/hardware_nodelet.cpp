@@ -1,6 +1,6 @@
 // The hardware nodelet: runs a Hardware backend (the simulator, or a real driver) at its
 // control rate on its own thread, publishes joint states, tf and (when simulated) /clock, and
-// serves the arm, gripper and base actions.
+// serves the arm, gripper and base actions; with a camera, images on request.
 //
 // Parameters (private):
 //   hardware: adaptive_bt/SimHardware   lookup name of the Hardware plugin
@@ -12,6 +12,9 @@
 //   require_heartbeat: true             (std_msgs/Empty on `heartbeat`) stops arriving
 // Fault latch (private): `~fault` (adaptive_bt/HardwareFault, latched) and `~reset`
 // (std_srvs/Trigger); see docs/sim.md.
+// Camera (when the hardware has one): `camera/capture` (std_srvs/Trigger) asks for the next
+// frame; it goes out on `camera/image_raw` (mono8) and `camera/camera_info`. Images are taken on
+// request only (perception asks for one when a strategy asks perception), never streamed.
 //
 // Threading: the control loop owns the hardware; action, heartbeat and reset callbacks
 // (manager threads) call into it and hand it goals under `mutex_`, so the backend is never
@@ -21,19 +24,29 @@
 // call our callbacks, so holding `mutex_` while waiting for it risks a lock-order deadlock.
 // Goals are therefore named by their id inside the lock, and what the handles get is collected
 // in an Outbox and sent after the lock is released.
+// The camera: the control thread exposes (Hardware::exposeCamera(), under `mutex_`) and hands
+// the exposure to the camera thread, which develops it (renders, for the simulator) and
+// publishes it without `mutex_`: drawing a frame takes longer than a control period. The
+// camera thread takes only `camera_mutex_`, and nothing holds `camera_mutex_` while taking
+// `mutex_`.
 #include <actionlib/server/action_server.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Empty.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -80,6 +93,13 @@ public:
     running_ = false;
     if (thread_.joinable())
       thread_.join();
+    {
+      std::lock_guard<std::mutex> lock(camera_mutex_);
+      camera_running_ = false;
+    }
+    camera_cv_.notify_all();
+    if (camera_thread_.joinable())
+      camera_thread_.join();
   }
 
 private:
@@ -212,6 +232,11 @@ private:
     trajectory_server_->start();
     gripper_server_->start();
     navigate_server_->start();
+    if (!startCamera(nh, type))
+    {
+      hw_.reset();
+      return;
+    }
     last_heartbeat_ = std::chrono::steady_clock::now();
     running_ = true;
     thread_ = std::thread([this] { loop(); });
@@ -494,6 +519,179 @@ private:
     return true;
   }
 
+  //------------------------------------------------------------------------------- camera
+  /// Advertises the camera's topics and service, broadcasts its mount, starts the camera
+  /// thread. False (after a fatal message) when the hardware's camera cannot be used.
+  bool startCamera(ros::NodeHandle& nh, const std::string& type)
+  {
+    try
+    {
+      has_camera_ = callBackend("hasCamera()", [&] { return hw_->hasCamera(); });
+      if (!has_camera_)
+        return true;
+      camera_ = callBackend("cameraCalibration()", [&] { return hw_->cameraCalibration(); });
+    }
+    catch (const BackendError& error)
+    {
+      NODELET_FATAL("hardware nodelet: hardware '%s': %s threw: %s", type.c_str(), error.call().c_str(), error.what());
+      return false;
+    }
+    if (camera_.width_px <= 0 || camera_.height_px <= 0 || !(camera_.fx_px > 0.0) || !(camera_.fy_px > 0.0) ||
+        !(camera_.max_rate_hz > 0.0) || camera_.optical_frame.empty() || camera_.body_frame.empty() ||
+        camera_.parent_frame.empty())
+    {
+      NODELET_FATAL(
+          "hardware nodelet: hardware '%s' gives a camera of %d x %d px, fx %g, fy %g px, at most %g Hz, "
+          "frames '%s' -> '%s' -> '%s'; expected a positive size, focal lengths and rate and three frame "
+          "names",
+          type.c_str(), camera_.width_px, camera_.height_px, camera_.fx_px, camera_.fy_px, camera_.max_rate_hz,
+          camera_.parent_frame.c_str(), camera_.body_frame.c_str(), camera_.optical_frame.c_str());
+      return false;
+    }
+    // The mount does not move on its link: static transforms, sent once (latched).
+    std::vector<geometry_msgs::TransformStamped> mount = { tf2::eigenToTransform(camera_.parent_T_body),
+                                                           tf2::eigenToTransform(camera_.body_T_optical) };
+    mount[0].header.frame_id = camera_.parent_frame;
+    mount[0].child_frame_id = camera_.body_frame;
+    mount[1].header.frame_id = camera_.body_frame;
+    mount[1].child_frame_id = camera_.optical_frame;
+    for (auto& t : mount)
+      t.header.stamp = ros::Time::now();
+    static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    static_broadcaster_->sendTransform(mount);
+    image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
+    capture_service_ = nh.advertiseService("camera/capture", &HardwareNodelet::captureCb, this);
+    camera_running_ = true;
+    camera_thread_ = std::thread([this] { cameraLoop(); });
+    NODELET_INFO("hardware nodelet: camera %d x %d px at up to %.0f Hz in '%s', on request (%s)", camera_.width_px,
+                 camera_.height_px, camera_.max_rate_hz, camera_.optical_frame.c_str(),
+                 capture_service_.getService().c_str());
+    return true;
+  }
+
+  /// camera/capture: the next frame, at the first multiple of 1 / max_rate_hz at or after the
+  /// hardware's time now, goes out on camera/image_raw. Requests before that frame share it.
+  bool captureCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!capture_pending_)
+    {
+      // 1e-9: a request exactly on a frame takes that frame, despite rounding.
+      capture_frame_s_ = std::ceil(last_stamp_s_ * camera_.max_rate_hz - 1e-9) / camera_.max_rate_hz;
+      capture_pending_ = true;
+    }
+    res.success = true;
+    res.message =
+        "the frame exposed at " + std::to_string(capture_frame_s_) + " s goes out on " + image_pub_.getTopic();
+    return true;
+  }
+
+  /// In a control period after read(): exposes the requested frame once its time has come and
+  /// hands it to the camera thread. A camera failure loses the image, and only the image.
+  void exposeIfDueLocked(const HardwareState& state)
+  {
+    if (state.stamp_s >= 0.0)
+      last_stamp_s_ = state.stamp_s;
+    if (!capture_pending_ || last_stamp_s_ + 1e-9 < capture_frame_s_)
+      return;
+    capture_pending_ = false;
+    std::unique_ptr<CameraExposure> exposure;
+    try
+    {
+      exposure = callBackend("exposeCamera()", [&] { return hw_->exposeCamera(); });
+    }
+    catch (const BackendError& error)
+    {
+      NODELET_ERROR("hardware nodelet: the camera lost the frame of %.6f s: exposeCamera() threw: %s", capture_frame_s_,
+                    error.what());
+      return;
+    }
+    if (!exposure)
+    {
+      NODELET_ERROR("hardware nodelet: the camera lost the frame of %.6f s: exposeCamera() returned nothing",
+                    capture_frame_s_);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(camera_mutex_);
+      // Requests share a pending frame, so more than one waiting exposure means the camera
+      // thread has fallen behind by whole frames: the oldest is the least useful.
+      while (exposures_.size() >= 2)
+      {
+        NODELET_WARN("hardware nodelet: the camera thread is behind; dropping the frame of %.6f s",
+                     exposures_.front()->stampS());
+        exposures_.pop_front();
+      }
+      exposures_.push_back(std::move(exposure));
+    }
+    camera_cv_.notify_one();
+  }
+
+  void cameraLoop()
+  {
+    while (true)
+    {
+      std::unique_ptr<CameraExposure> exposure;
+      {
+        std::unique_lock<std::mutex> lock(camera_mutex_);
+        camera_cv_.wait(lock, [this] { return !camera_running_ || !exposures_.empty(); });
+        if (!camera_running_)
+          return;
+        exposure = std::move(exposures_.front());
+        exposures_.pop_front();
+      }
+      const double stamp_s = exposure->stampS();
+      try
+      {
+        publishImage(exposure->develop());
+      }
+      catch (const std::exception& ex)
+      {
+        NODELET_ERROR("hardware nodelet: the camera lost the frame of %.6f s: develop() threw: %s", stamp_s, ex.what());
+      }
+    }
+  }
+
+  /// Publishes the image and its camera_info, both as shared pointers never touched again
+  /// (zero-copy inside the manager); the pixels are moved, not copied, into the message.
+  void publishImage(CameraImage image)
+  {
+    if (image.width_px != camera_.width_px || image.height_px != camera_.height_px ||
+        image.pixels.size() != size_t(image.width_px) * size_t(image.height_px))
+      throw std::runtime_error("the image is " + std::to_string(image.width_px) + " x " +
+                               std::to_string(image.height_px) + " px with " + std::to_string(image.pixels.size()) +
+                               " bytes; the camera's calibration is " + std::to_string(camera_.width_px) + " x " +
+                               std::to_string(camera_.height_px) + " px, one byte each");
+    std_msgs::Header header;
+    header.stamp = ros::Time(std::max(0.0, image.stamp_s));
+    header.frame_id = camera_.optical_frame;
+
+    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+    info->header = header;
+    info->width = uint32_t(camera_.width_px);
+    info->height = uint32_t(camera_.height_px);
+    info->distortion_model = "plumb_bob";
+    info->D.assign(5, 0.0);
+    // CameraInfo puts pixel centres at integers; ours are at +0.5 (hardware.h).
+    const double cx = camera_.cx_px - 0.5, cy = camera_.cy_px - 0.5;
+    info->K = { camera_.fx_px, 0.0, cx, 0.0, camera_.fy_px, cy, 0.0, 0.0, 1.0 };
+    info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+    info->P = { camera_.fx_px, 0.0, cx, 0.0, 0.0, camera_.fy_px, cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
+
+    sensor_msgs::ImagePtr msg(new sensor_msgs::Image);
+    msg->header = header;
+    msg->width = uint32_t(image.width_px);
+    msg->height = uint32_t(image.height_px);
+    msg->encoding = "mono8";
+    msg->is_bigendian = 0;
+    msg->step = uint32_t(image.width_px);
+    msg->data.swap(image.pixels);
+    // camera_info first: a subscriber that pairs them by stamp finds it when the image comes.
+    info_pub_.publish(info);
+    image_pub_.publish(msg);
+  }
+
   //------------------------------------------------------------------------- control loop
   void loop()
   {
@@ -558,6 +756,8 @@ private:
     callBackend("write()", [&] { hw_->write(); });
     callBackend("read()", [&] { hw_->read(state); });
     have_reading = true;
+    if (has_camera_)
+      exposeIfDueLocked(state);
     if (trajectory_.hasActive())
     {
       const double since_heartbeat =
@@ -638,6 +838,8 @@ private:
     {
       callBackend("read()", [&] { hw_->read(state); });
       have_reading = true;
+      if (has_camera_)
+        exposeIfDueLocked(state);
       if (frames_due)
         frames = callBackend("frames()", [&] { return hw_->frames(); });
     }
@@ -714,6 +916,21 @@ private:
 
   std::atomic<bool> running_ { false };
   std::thread thread_;
+
+  // The camera (has_camera_ and camera_ are set once, before the threads start).
+  bool has_camera_ = false;
+  CameraCalibration camera_;
+  ros::Publisher image_pub_, info_pub_;
+  ros::ServiceServer capture_service_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  bool capture_pending_ = false;  // under mutex_
+  double capture_frame_s_ = 0.0;  // under mutex_: the requested frame's time
+  double last_stamp_s_ = 0.0;     // under mutex_: the latest reading's time
+  std::mutex camera_mutex_;       // never held while taking mutex_
+  std::condition_variable camera_cv_;
+  std::deque<std::unique_ptr<CameraExposure>> exposures_;  // under camera_mutex_
+  bool camera_running_ = false;                            // under camera_mutex_
+  std::thread camera_thread_;
 };
 
 }  // namespace adaptive_bt::nodelets

@@ -4,6 +4,7 @@
 
 #include "adaptive_bt/lockstep/motion_state.h"
 #include "adaptive_bt/sim/scene.h"
+#include "sim_camera_exposure.h"
 
 namespace adaptive_bt::nodelets
 {
@@ -22,6 +23,8 @@ void SimHardware::onInitialize(const ParameterMap& params, const ResourceRegistr
   if (params.has("seed"))
     scene.seed = params.get<uint64_t>("seed", scene.seed);
   sim_ = std::make_unique<sim::Simulator>(std::move(scene));
+  devices_ = sim::sceneDevices(sim_->config());
+  renderer_ = std::make_shared<const sim::WristCameraRenderer>(sim_->config().camera, sim_->config().seed);
 }
 
 void SimHardware::read(HardwareState& s)
@@ -117,7 +120,8 @@ std::vector<NamedFrame> SimHardware::frames() const
   for (size_t i = 0; i + 1 < f.size(); ++i)
     out.push_back({ "link00", "link0" + std::to_string(i + 1), f[i] });
   out.push_back({ "link00", "tool", f.back() });
-  out.push_back({ "link06", "wrist_camera", Eigen::Isometry3d(Eigen::Translation3d(0.175, 0, 0.05)) });
+  // The camera's frames are fixed to its link: the nodelet broadcasts them once, as static
+  // transforms, from cameraCalibration().
   for (const auto& v : sim.config().valves)
   {
     Eigen::Isometry3d handle =
@@ -127,6 +131,36 @@ std::vector<NamedFrame> SimHardware::frames() const
   for (const auto& e : sim.config().estops)
     out.push_back({ "world", e.params.name + "_head", Eigen::Isometry3d(Eigen::Translation3d(e.cap_world)) });
   return out;
+}
+
+CameraCalibration SimHardware::cameraCalibration() const
+{
+  const sim::WristCameraParams& camera = sim_->config().camera;
+  const perception::CameraIntrinsics k = sim::cameraIntrinsics(camera);
+  CameraCalibration c;
+  c.parent_frame = camera.parent;
+  c.body_frame = "wrist_camera";
+  c.optical_frame = "wrist_camera_optical";
+  c.parent_T_body = Eigen::Translation3d(camera.xyz_m) *
+                    Eigen::AngleAxisd(camera.rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(camera.rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(camera.rpy_rad.x(), Eigen::Vector3d::UnitX());
+  c.body_T_optical = c.parent_T_body.inverse() * camera.parentToOptical();
+  c.width_px = k.width;
+  c.height_px = k.height;
+  c.fx_px = k.fx;
+  c.fy_px = k.fy;
+  c.cx_px = k.cx;
+  c.cy_px = k.cy;
+  c.max_rate_hz = camera.rate_hz;
+  return c;
+}
+
+std::unique_ptr<CameraExposure> SimHardware::exposeCamera()
+{
+  // The frame's index seeds its noise and lighting, as in lockstep (SimDevicePerception).
+  const uint64_t frame_index = uint64_t(std::llround(sim_->now() * sim_->config().camera.rate_hz));
+  return std::make_unique<SimCameraExposure>(renderer_, sim::takeSnapshot(*sim_, devices_, frame_index));
 }
 
 }  // namespace adaptive_bt::nodelets

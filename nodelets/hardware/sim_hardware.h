@@ -4,10 +4,14 @@
 
 #include "adaptive_bt/hardware.h"
 #include "adaptive_bt/sim/simulator.h"
+#include "adaptive_bt/sim_camera/camera_scene.h"
+#include "adaptive_bt/sim_camera/wrist_camera_renderer.h"
 
 namespace adaptive_bt::nodelets
 {
-/// The simulator as hardware (`adaptive_bt/SimHardware`).
+/// The simulator as hardware (`adaptive_bt/SimHardware`), with the scene's wrist camera: an
+/// exposure is a snapshot of the simulator (SimCameraExposure), drawn by the synthetic camera
+/// (`adaptive_bt_sim_camera`) when the nodelet develops it on its camera thread.
 /// \code
 ///   scene: /path/to/scene.yaml     (required)
 ///   seed: 1                        overrides the scene's seed when given
@@ -32,6 +36,10 @@ public:
   bool isNavigating() const override { return sim_->base().isWalking(); }
   std::vector<NamedFrame> frames() const override;
 
+  bool hasCamera() const override { return true; }
+  CameraCalibration cameraCalibration() const override;
+  std::unique_ptr<CameraExposure> exposeCamera() override;
+
   sim::Simulator& simulator() { return *sim_; }
 
 protected:
@@ -39,6 +47,8 @@ protected:
 
 private:
   std::unique_ptr<sim::Simulator> sim_;
+  std::vector<sim::SceneDevice> devices_;  ///< what the camera draws, from the scene, once
+  std::shared_ptr<const sim::WristCameraRenderer> renderer_;
 };
 
 }  // namespace adaptive_bt::nodelets

@@ -185,13 +185,18 @@ void Simulator::injectFault(const Fault& f)
   fault_started_.push_back(false);
 }
 
-bool Simulator::faultActive(Fault::Type type, int joint) const
+bool faultActiveAt(const std::vector<Fault>& faults, Fault::Type type, double time_s, int joint)
 {
-  for (const auto& f : faults_)
-    if (f.type == type && time_s_ >= f.start_s && time_s_ < f.start_s + f.duration_s &&
+  for (const auto& f : faults)
+    if (f.type == type && time_s >= f.start_s && time_s < f.start_s + f.duration_s &&
         (joint == -2 || f.joint == -1 || f.joint == joint))
       return true;
   return false;
+}
+
+bool Simulator::faultActive(Fault::Type type, int joint) const
+{
+  return faultActiveAt(faults_, type, time_s_, joint);
 }
 
 std::string Simulator::startTrajectory(const std::vector<TrajectoryPoint>& points)

@@ -40,6 +40,14 @@ only_in "FCL is included by collision_checker.cpp alone" "fcl/" planning/src/col
 forbid "the loader stands on the API" "$SHIPPED|adaptive_bt/(sim|lockstep)/" plugins/loader
 forbid "perception is ROS-free and knows no simulator, runtime or plugin" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|runtime|core|experience)/" perception
 forbid "the wrist camera is ROS-free, below the lockstep host and the runtime" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime|core|experience)/" sim/camera
+forbid "the nodelets include no runtime, no shipped plugin, no OpenCV or apriltag" "$SHIPPED|$HEAVY|adaptive_bt/runtime/|adaptive_bt/adaptive_runtime\.h" nodelets
+forbid "the ROS robot interfaces stand on the API, ROS and the planner's request check alone" "$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|runtime|perception|core|experience)/" nodelets/clients
+# Of the planning library, the ROS clients include the request check alone (no collision model).
+clients_planning=$(cd "$SRC" && grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]adaptive_bt/planning/" nodelets/clients --include='*.h' --include='*.cpp' | grep -v 'adaptive_bt/planning/request_validation\.h')
+if [ -n "$clients_planning" ]; then
+  echo "FAIL the ROS clients include only planning/request_validation.h of the planning library:"; echo "$clients_planning" | head -10
+  failures=$((failures+1))
+fi
 
 # only_api_header NAME DIRS: of the plugin API's top-level headers, files under DIRS include
 # perception.h alone (the robot interface's types), no base class or registry.

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,52 @@ struct NamedFrame
   Eigen::Isometry3d transform;
 };
 
+/// A camera on the robot: a pinhole without distortion, where it sits, how often it can expose.
+///
+/// Pixel convention (perception's): pixel (i, j) covers [i, i+1) × [j, j+1), so its centre is at
+/// (i + 0.5, j + 0.5) and (cx, cy) is the principal point in that convention. (ROS's
+/// sensor_msgs/CameraInfo puts pixel centres at integers: the nodelet publishes cx − 0.5.)
+struct CameraCalibration
+{
+  std::string parent_frame;                                         ///< the link it is fixed to (link06)
+  std::string body_frame;                                           ///< the camera body (x forward, y left, z up)
+  std::string optical_frame;                                        ///< z forward, x right, y down: images' frame_id
+  Eigen::Isometry3d parent_T_body = Eigen::Isometry3d::Identity();  ///< the mount, m
+  Eigen::Isometry3d body_T_optical = Eigen::Isometry3d::Identity();
+  int width_px = 0;
+  int height_px = 0;
+  double fx_px = 0.0;
+  double fy_px = 0.0;
+  double cx_px = 0.0;
+  double cy_px = 0.0;
+  double max_rate_hz = 0.0;  ///< frames are exposed at multiples of 1 / max_rate_hz (the wrist camera: 15)
+};
+
+/// One image: 8-bit grey levels (mono8), row by row, `width_px` bytes per row.
+struct CameraImage
+{
+  double stamp_s = -1.0;  ///< the exposure, on the hardware's clock
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// An image whose exposure is fixed (what the camera sees, when) but not yet read out or drawn.
+/// Hardware::exposeCamera() makes one on the control thread; the nodelet develops it on a thread
+/// of its own, so reading out or rendering never holds up the control loop.
+class CameraExposure
+{
+public:
+  virtual ~CameraExposure() = default;
+  /// The exposure's time on the hardware's clock.
+  virtual double stampS() const = 0;
+  /// The image. Called once, on the nodelet's camera thread, while the control thread goes on
+  /// calling the Hardware: it must not touch the Hardware's state (an exposure holds its own
+  /// copy of what it needs). May block for as long as reading out or rendering takes; may throw
+  /// (the image is then lost and the nodelet logs why).
+  virtual CameraImage develop() = 0;
+};
+
 /// The robot's hardware behind the hardware nodelet, in ros_control's RobotHW idiom: read()
 /// and write() once per control period, commands in between. A real driver is a plugin of
 /// this base (`adaptive_bt/SimHardware` is the simulator).
@@ -67,6 +115,13 @@ struct NamedFrame
 ///   not called again until the reset.
 /// - Invalid goals are not exceptions: startTrajectory() returns why it refuses one, and the
 ///   nodelet checks the gripper's and the base's goals for NaN before calling in.
+/// - The camera (optional: hasCamera() and cameraCalibration() are called once, at start-up):
+///   images are taken on request, never per frame. On a request, the control thread calls
+///   exposeCamera() in the first control period at or after the next frame time (a multiple of
+///   1 / max_rate_hz on the hardware's clock), under the same mutex as every other method; the
+///   CameraExposure it returns is developed on the nodelet's camera thread, outside the mutex
+///   (see CameraExposure::develop()). An exception from exposeCamera() loses that image only:
+///   the camera does not move the arm, so it latches no fault.
 class Hardware : public PluginBase
 {
 public:
@@ -103,6 +158,14 @@ public:
   /// Frames to broadcast: the base in the world, the arm links, the tool, the camera and the
   /// device handles.
   virtual std::vector<NamedFrame> frames() const = 0;
+
+  /// Whether the hardware has a camera; without one the nodelet serves no images.
+  virtual bool hasCamera() const { return false; }
+  /// The camera's frames, intrinsics and rate (only called when hasCamera()).
+  virtual CameraCalibration cameraCalibration() const { return {}; }
+  /// Fixes an image of now: what the camera sees and when (only called when hasCamera()). Returns
+  /// promptly; the slow part is the exposure's develop().
+  virtual std::unique_ptr<CameraExposure> exposeCamera() { return nullptr; }
 
 private:
   std::string kindName() const final { return "hardware"; }

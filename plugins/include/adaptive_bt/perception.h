@@ -74,6 +74,16 @@ public:
   virtual void cancel() = 0;
 };
 
+/// DevicePerception::request()'s refusal of a device the scene's camera does not know, naming
+/// the known ones ("a, b and c"): the same words in lockstep and under ROS.
+inline std::string unknownDeviceMessage(const std::string& device, const std::vector<std::string>& known_devices)
+{
+  std::string known;
+  for (size_t i = 0; i < known_devices.size(); ++i)
+    known += (i == 0 ? "" : i + 1 == known_devices.size() ? " and " : ", ") + known_devices[i];
+  return "unknown device '" + device + "'; the scene's camera can perceive " + (known.empty() ? "none" : known);
+}
+
 inline const char* toStr(DevicePerception::State state)
 {
   switch (state)

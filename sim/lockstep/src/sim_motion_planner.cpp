@@ -1,14 +1,11 @@
 #include "adaptive_bt/lockstep/sim_motion_planner.h"
 
+#include "adaptive_bt/lockstep/planner_failure_fault.h"
 #include "adaptive_bt/planning/robot_geometry.h"
 #include "adaptive_bt/planning/scene_geometry.h"
 
 namespace adaptive_bt::lockstep
 {
-namespace
-{
-const char* const kFaultMessage = "the scene's planner-failure fault is active: planning failed";
-}
 
 SimMotionPlanner::SimMotionPlanner(std::shared_ptr<sim::Simulator> sim, planning::PlanningOptions options,
                                    planning::PlanningCharge charge)
@@ -42,10 +39,7 @@ void SimMotionPlanner::settle() const
   result_ = pending_.plan;
   if (fault_at_request_ || sim_->plannerFailure())
   {
-    result_ = MotionPlan();
-    result_.planning_time_s = pending_.plan.planning_time_s;
-    result_.iterations = pending_.plan.iterations;
-    result_.message = kFaultMessage;
+    result_ = failedByPlannerFault(pending_.plan);
     state_ = State::FAILED;
     return;
   }

@@ -41,6 +41,10 @@ struct Fault
   Vector6d wrench = Vector6d::Zero();
 };
 Fault::Type faultTypeFromString(const std::string& text);
+/// Whether a fault of `type` among `faults` is active at `time_s` (from start_s for duration_s)
+/// and, with `joint` ≥ -1, on that joint (a fault on joint -1 is on every joint); -2: any joint.
+/// The simulator's own test, shared with the nodelets that read the scene's fault schedule.
+bool faultActiveAt(const std::vector<Fault>& faults, Fault::Type type, double time_s, int joint = -2);
 
 /// A valve in the scene. Closing is a right-handed rotation about `axis_world`.
 struct ValveSpec

@@ -1,14 +1,13 @@
 #pragma once
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "adaptive_bt/perception.h"
-#include "adaptive_bt/perception/device_perceiver.h"
 #include "adaptive_bt/sim/simulator.h"
 #include "adaptive_bt/sim_camera/camera_scene.h"
+#include "adaptive_bt/sim_camera/scene_perceiver.h"
 #include "adaptive_bt/sim_camera/wrist_camera_renderer.h"
 
 namespace adaptive_bt::lockstep
@@ -27,7 +26,8 @@ namespace adaptive_bt::lockstep
 /// kinematics of the measured joints, while the image is drawn from where the camera truly is
 /// (the deflected mount), as on the robot.
 ///
-/// Faults (the scene's, active at the exposure):
+/// Faults (the scene's, active at the exposure), as sim::ScenePerceiver applies them (the
+/// perception nodelet applies them the same way under ROS):
 /// - perception_dropout: the request FAILS ("perception dropout").
 /// - wrong_detection: one tag of the requested device is reported wrongly, alternating per
 ///   request between a wrong pose (moved 10 cm along the tag's x and turned 0.35 rad about its
@@ -51,7 +51,7 @@ public:
   void update();
 
   /// The known devices, for messages.
-  std::string deviceNames() const { return perceiver_.deviceNames(); }
+  std::string deviceNames() const { return perceiver_.perceiver().deviceNames(); }
   /// When the pending request's image is (or was) exposed and when its answer is due.
   double exposureTime() const { return exposure_s_; }
   double answerTime() const { return answer_s_; }
@@ -60,15 +60,12 @@ public:
 
 private:
   void capture();
-  void corrupt(std::vector<TagObservation>& tags, const perception::DeviceModel& model);
 
   std::shared_ptr<sim::Simulator> sim_;
   std::vector<sim::SceneDevice> devices_;
   sim::WristCameraRenderer renderer_;
-  perception::DevicePerceiver perceiver_;
-  std::mt19937_64 rng_;
+  sim::ScenePerceiver perceiver_;
   uint64_t frames_taken_ = 0;
-  uint64_t wrong_detections_ = 0;
 
   State state_ = State::IDLE;
   std::string device_;
