@@ -463,8 +463,9 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     endforeach()
 
     # The hardware, perception and planning nodelets in one manager, driven through the ROS
-    # robot interfaces (test/rostest/): perception and the pre-grasp pose; planning's preemption.
-    foreach(ros_case perception_planning planning_cancel)
+    # robot interfaces (test/rostest/): perception and the pre-grasp pose, the scene's faults,
+    # planning's preemption.
+    foreach(ros_case perception_planning perception_planning_faults planning_cancel)
       add_rostest_gtest(${ros_case}_rostest test/rostest/${ros_case}.test test/rostest/${ros_case}_rostest.cpp)
       target_include_directories(${ros_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include
         ${CMAKE_CURRENT_SOURCE_DIR}/test/integration)

@@ -142,7 +142,14 @@ private:
     DeviceObservation obs;
     obs.device = goal->device;
     std::string camera_frame;
-    if (!perceive(goal->device, obs, camera_frame))
+    const ros::WallTime started = ros::WallTime::now();
+    const bool answered = perceive(goal->device, obs, camera_frame);
+    const double took_s = (ros::WallTime::now() - started).toSec();
+    // A goal answers within a frame and some milliseconds of work; a slow one is worth a line.
+    if (took_s > 0.5)
+      NODELET_WARN("perception nodelet: perceiving '%s' took %.3f s of wall time (%s)", goal->device.c_str(), took_s,
+                   answered ? (obs.found ? "found" : obs.message.c_str()) : "preempted");
+    if (!answered)
     {
       server_->setPreempted(adaptive_bt::PerceiveDeviceResult(), "preempted");
       return;

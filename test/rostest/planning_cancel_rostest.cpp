@@ -54,6 +54,7 @@ TEST(PlanningCancel, ACancelledGoalIsPreemptedPromptly)
   EXPECT_EQ(client.getResult()->message, "canceled");
   // Within one planner iteration (well under a millisecond) and the actionlib round trip.
   EXPECT_LT(took_s, 0.5);
+  RecordProperty("cancel_to_preempted_ms", std::to_string(1000.0 * took_s));
 }
 
 TEST(PlanningCancel, TheClientCancelsAtOnceAndTheNextRequestIsPlanned)
@@ -90,13 +91,5 @@ TEST(PlanningCancel, ANewerRequestReplacesTheOneInProgress)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "planning_cancel_rostest");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return abt_test::runRostests(argc, argv, "planning_cancel_rostest", nullptr);
 }

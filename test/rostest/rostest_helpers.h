@@ -1,11 +1,13 @@
 #pragma once
 
 // What the perception and planning rostests share, on top of the hardware rostests' helpers:
-// running a MotionPlan on the hardware nodelet's arm action.
+// running a MotionPlan on the hardware nodelet's arm action, waiting for ROS time, main().
 #include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
@@ -67,5 +69,31 @@ public:
 private:
   actionlib::SimpleActionClient<adaptive_bt::ExecuteJointTrajectoryAction> client_;
 };
+
+/// Waits (at most `wall_s`) until ROS time — the simulator's, through /clock — reaches `t_s`.
+inline bool waitForRosTime(double t_s, double wall_s)
+{
+  return waitFor([t_s] { return ros::Time::now().toSec() >= t_s; }, wall_s);
+}
+
+/// A rostest's main(): gtest and ROS initialised, two spinner threads, `setup` before the tests
+/// and `teardown` after them (for what must go before ros::shutdown()).
+inline int runRostests(int argc, char** argv, const char* node_name, const std::function<void(ros::NodeHandle&)>& setup,
+                       const std::function<void()>& teardown = nullptr)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node_name);
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  if (setup)
+    setup(nh);
+  const int result = RUN_ALL_TESTS();
+  spinner.stop();
+  if (teardown)
+    teardown();
+  ros::shutdown();
+  return result;
+}
 
 }  // namespace abt_test

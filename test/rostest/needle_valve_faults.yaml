@@ -1,0 +1,37 @@
+# The rostest of faults on the ROS path: the needle valve's scene (config/scenes/needle_valve.yaml)
+# with the arm starting where the wrist camera looks at the valve from 0.4 m (IK, as
+# lockstep_perception_test's views), and the scene's perception and planning faults one after
+# another, in simulated seconds.
+dt_s: 0.002
+seed: 1
+base:
+  pose: [0, 0, 0.5, 0]
+  arm_mount_m: [0.25, 0, 0.12]
+  linear_compliance_m_per_n: 1.5e-4
+  angular_compliance_rad_per_nm: 8.0e-4
+arm:
+  q_initial: [0, 0.4338, -0.3086, -0.1253, 0, 0]
+sensors: {effort_noise_nm: 0.02, position_noise_rad: 0.0001, grasp_offset_m: 0.002}
+valves:
+  - file: ../../config/devices/needle_valve.yaml
+    hub: [0.85, 0.0, 0.95]
+    axis: [-1, 0, 0]
+    rotation_from_closed_rad: 6.0
+    rotation_known: false
+tags:
+  # Marks the valve for perception: on the wall beside it (the T-bar stands 71 mm off the wall,
+  # SIM_PARAMS §2.1), facing the robot (its z into the wall: rpy -90°, 0, -90°); its x axis
+  # (the robot's right) is the handle's direction at angle 0. 12 cm from the stem, the T-bar
+  # cannot hide it from views within 40° of the stem (docs/perception.md).
+  - {id: 3, size_m: 0.04, position: [0.92, 0.12, 0.95], rpy: [-1.5708, 0, -1.5708], attached_to: needle_valve}
+obstacles:
+  # The valve's mount for the planner (SIM_PARAMS.md §2.1: the handle 71 mm above a 65 x 50 x 30 mm
+  # base): stem, body, and the wall behind it.
+  - {name: needle_valve_stem, shape: cylinder, radius_m: 0.005, length_m: 0.035, position: [0.8737, 0, 0.95], rpy: [0, 1.5708, 0]}
+  - {name: needle_valve_body, shape: box, size_m: [0.03, 0.065, 0.05], position: [0.906, 0, 0.95]}
+  - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [0.946, 0, 0.95]}
+faults:
+  # [0, 10) s: long enough for the nodes to start up and connect at twice real time.
+  - {type: perception_dropout, start_s: 0.0, duration_s: 10.0}
+  - {type: wrong_detection, start_s: 10.0, duration_s: 4.0}
+  - {type: planner_failure, start_s: 14.0, duration_s: 3.0}
