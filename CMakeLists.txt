@@ -442,6 +442,13 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     set_tests_properties(bt_run_plugins_test PROPERTIES
       FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
 
+    # The perception and planning nodelets' messages, without a master.
+    abt_add_unit_test(ros_conversions_test test/unit/ros_conversions_test.cpp)
+    target_link_libraries(ros_conversions_test adaptive_bt_ros_clients)
+    abt_add_unit_test(camera_messages_test test/unit/camera_messages_test.cpp)
+    target_include_directories(camera_messages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/perception)
+    target_link_libraries(camera_messages_test adaptive_bt_perception ${catkin_LIBRARIES})
+
     # The hardware nodelet in a manager: joint states, /clock, tf, the arm action.
     add_rostest_gtest(hardware_rostest test/integration/hardware_nodelet.test test/integration/hardware_rostest.cpp)
     target_include_directories(hardware_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)

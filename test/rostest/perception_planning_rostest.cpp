@@ -5,11 +5,15 @@
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -49,6 +53,49 @@ Eigen::Isometry3d toolPoseViewing(const adaptive_bt::sim::SceneDevice& device, d
   const Eigen::Vector3d axis = base_T_world.linear() * device.world_T_device.linear().col(2);
   const Eigen::Isometry3d base_T_camera = adaptive_bt::sim::opticalFrameLookingAt(hub + distance_m * axis, hub);
   return base_T_camera * g_scene.camera.parentToOptical().inverse() * Eigen::Translation3d(g_scene.arm.toolOffset());
+}
+
+TEST(PerceptionAndPlanning, TheHardwareTakesAFrameOnRequest)
+{
+  ros::NodeHandle nh;
+  abt_test::LatestMessage<sensor_msgs::Image> images(nh, "camera/image_raw");
+  abt_test::LatestMessage<sensor_msgs::CameraInfo> infos(nh, "camera/camera_info");
+  ASSERT_TRUE(ros::service::waitForService("camera/capture", ros::Duration(20.0)));
+  ros::WallDuration(0.5).sleep();  // the subscriptions connect
+  const double asked_s = ros::Time::now().toSec();
+  std_srvs::Trigger capture;
+  ASSERT_TRUE(ros::service::call("camera/capture", capture));
+  EXPECT_TRUE(capture.response.success) << capture.response.message;
+  ASSERT_TRUE(waitFor([&] { return images.count() > 0 && infos.count() > 0; }, 10.0)) << "no image";
+  const sensor_msgs::Image image = images.last();
+  const sensor_msgs::CameraInfo info = infos.last();
+  EXPECT_EQ(images.count(), 1) << "one image per request, none streamed";
+  EXPECT_EQ(image.encoding, "mono8");
+  EXPECT_EQ(image.width, 848u);
+  EXPECT_EQ(image.height, 480u);
+  EXPECT_EQ(image.step, 848u);
+  EXPECT_EQ(image.data.size(), 848u * 480u);
+  EXPECT_EQ(image.header.frame_id, "wrist_camera_optical");
+  // The next frame at or after the request: a multiple of 1/15 s, taken in the first control
+  // period (2 ms) at or after it.
+  const double stamp_s = image.header.stamp.toSec();
+  EXPECT_GE(stamp_s, asked_s);
+  const double frames = stamp_s * 15.0;
+  EXPECT_LT(frames - std::floor(frames), 0.002 * 15.0 + 1e-9) << stamp_s;
+  EXPECT_EQ(info.header.stamp, image.header.stamp);
+  // camera_info's pixel centres are at integers: the principal point is ours less half a pixel.
+  const auto k = adaptive_bt::sim::cameraIntrinsics(g_scene.camera);
+  EXPECT_DOUBLE_EQ(info.K[0], k.fx);
+  EXPECT_DOUBLE_EQ(info.K[4], k.fy);
+  EXPECT_DOUBLE_EQ(info.K[2], k.cx - 0.5);
+  EXPECT_DOUBLE_EQ(info.K[5], k.cy - 0.5);
+  // Something is drawn: the backdrop is shaded and the frame noisy, not one grey level.
+  const auto [lo, hi] = std::minmax_element(image.data.begin(), image.data.end());
+  EXPECT_GT(int(*hi) - int(*lo), 30);
+  // The mount, as static tf: link06 to the optical frame is the scene's camera.
+  const Eigen::Isometry3d mount =
+      tf2::transformToEigen(g_tf->lookupTransform("link06", "wrist_camera_optical", ros::Time(0), ros::Duration(5.0)));
+  EXPECT_TRUE(mount.isApprox(g_scene.camera.parentToOptical(), 1e-9));
 }
 
 TEST(PerceptionAndPlanning, ThePlannerRefusesAMalformedRequestAsInLockstep)
