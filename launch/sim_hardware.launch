@@ -1,10 +1,13 @@
 <launch>
-  <!-- The simulated robot in a nodelet manager: joint states, tf and /clock, and the arm,
-       gripper and base actions, on the simulated time it publishes.
+  <!-- The simulated robot in a nodelet manager: joint states, tf and /clock, the arm, gripper
+       and base actions and the wrist camera on request, on the simulated time it publishes;
+       with the perception and planning nodelets on the same scene (perceive_device,
+       plan_motion) unless perception_planning:=false.
          roslaunch adaptive_bt sim_hardware.launch scene:=/abs/path/scene.yaml rtf:=1.0 -->
   <arg name="scene" default="$(find adaptive_bt)/config/scenes/needle_valve.yaml"/>
   <arg name="rtf" default="1.0"/>
   <arg name="manager" default="adaptive_bt_manager"/>
+  <arg name="perception_planning" default="true"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="hardware" output="screen"
@@ -14,4 +17,14 @@
     <param name="real_time_factor" value="$(arg rtf)"/>
     <param name="heartbeat_timeout_s" value="0.5"/>
   </node>
+  <group if="$(arg perception_planning)">
+    <node pkg="nodelet" type="nodelet" name="perception" output="screen"
+          args="load adaptive_bt/PerceptionNodelet $(arg manager) --no-bond">
+      <param name="scene" value="$(arg scene)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="planning" output="screen"
+          args="load adaptive_bt/PlanningNodelet $(arg manager) --no-bond">
+      <param name="scene" value="$(arg scene)"/>
+    </node>
+  </group>
 </launch>

@@ -152,8 +152,13 @@ TEST(PerceptionAndPlanning, PerceivesTheValveThenBringsTheArmToItsPreGraspPose)
 
   // 2. Perceive it: its tag in the simulated camera, its pose and handle angle.
   ASSERT_TRUE(waitFor([&] { return (refusal = perception.request("needle_valve")) == ""; }, 20.0)) << refusal;
+  const ros::Time asked = ros::Time::now();
+  const ros::WallTime asked_wall = ros::WallTime::now();
   EXPECT_EQ(perception.state(), DevicePerception::State::PENDING);
   ASSERT_TRUE(waitFor([&] { return perception.state() != DevicePerception::State::PENDING; }, 30.0));
+  // The latency a strategy sees (polled every 10 ms here): the next frame, rendering, detection.
+  RecordProperty("perceive_ros_ms", std::to_string(1000.0 * (ros::Time::now() - asked).toSec()));
+  RecordProperty("perceive_wall_ms", std::to_string(1000.0 * (ros::WallTime::now() - asked_wall).toSec()));
   ASSERT_EQ(perception.state(), DevicePerception::State::SUCCEEDED) << perception.result().message;
   const adaptive_bt::DeviceObservation seen = perception.result();
   EXPECT_TRUE(seen.found);
@@ -190,6 +195,7 @@ TEST(PerceptionAndPlanning, PerceivesTheValveThenBringsTheArmToItsPreGraspPose)
   ASSERT_EQ(planner.state(), MotionPlanner::State::SUCCEEDED) << failures;
   const MotionPlan plan = planner.result();
   ASSERT_FALSE(plan.positions.empty());
+  RecordProperty("pre_grasp_planning_time_ms", std::to_string(1000.0 * plan.planning_time_s));
   EXPECT_GT(plan.planning_time_s, 0.0);
   ASSERT_EQ(arm.run(plan, 30.0), "");
   ASSERT_TRUE(abt_test::ArmExecutor::waitUntilStill(*g_joint_states, 10.0));
