@@ -155,8 +155,8 @@ public:
   virtual void stopNavigation() = 0;
   virtual bool isNavigating() const = 0;
 
-  /// Frames to broadcast: the base in the world, the arm links, the tool, the camera and the
-  /// device handles.
+  /// Frames to broadcast: the base in the world, the arm links, the tool and the device
+  /// handles. (A camera's mount is cameraCalibration()'s; the nodelet sends it as static tf.)
   virtual std::vector<NamedFrame> frames() const = 0;
 
   /// Whether the hardware has a camera; without one the nodelet serves no images.
