@@ -209,6 +209,12 @@ private:
       return;
     }
 
+    // Before any callback can reach the hardware: a camera that cannot be used stops the start.
+    if (!startCamera(nh, type))
+    {
+      hw_.reset();
+      return;
+    }
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
     if (simulated_)
@@ -232,11 +238,6 @@ private:
     trajectory_server_->start();
     gripper_server_->start();
     navigate_server_->start();
-    if (!startCamera(nh, type))
-    {
-      hw_.reset();
-      return;
-    }
     last_heartbeat_ = std::chrono::steady_clock::now();
     running_ = true;
     thread_ = std::thread([this] { loop(); });
