@@ -89,6 +89,13 @@ void PluginLoader::installInto(PluginCatalog& catalog)
 
 void PluginLoader::loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory)
 {
+  static const ResourceRegistry kNoResources;
+  loadNodeLibrary(lookup_name, factory, kNoResources);
+}
+
+void PluginLoader::loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory,
+                                   const ResourceRegistry& resources)
+{
   std::shared_ptr<NodeLibrary> library;
   try
   {
@@ -104,7 +111,14 @@ void PluginLoader::loadNodeLibrary(const std::string& lookup_name, NodeFactory& 
                                                        "ROS_PACKAGE_PATH and its devel space on CMAKE_PREFIX_PATH?)")
                                          : "; declared node libraries: " + declared));
   }
-  library->registerNodes(factory, lookup_name);
+  try
+  {
+    library->registerNodes(factory, lookup_name, resources);
+  }
+  catch (const std::exception& ex)
+  {
+    throw RuntimeError("node library '" + lookup_name + "' failed to register its nodes: " + ex.what());
+  }
   impl_->loaded.push_back(library);
   // Trees built from the factory run code of this library: keep the instance and the class
   // loader (which holds the shared library open) alive as long as they are.

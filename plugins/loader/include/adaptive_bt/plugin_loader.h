@@ -25,8 +25,12 @@ public:
   PluginLoader(const PluginLoader&) = delete;
   PluginLoader& operator=(const PluginLoader&) = delete;
 
-  /// Loads node library `lookup_name` and registers its nodes into `factory`. Throws
-  /// RuntimeError naming the library and listing the declared ones when it cannot be loaded.
+  /// Loads node library `lookup_name` and registers its nodes into `factory`, handing them
+  /// the host's robot interfaces. Throws RuntimeError naming the library and listing the
+  /// declared ones when it cannot be loaded, and naming the library and what is wrong when its
+  /// registration throws (a resource it needs and the host lacks, a clashing node ID).
+  void loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory, const ResourceRegistry& resources);
+  /// The same for a host without robot interfaces (an empty registry).
   void loadNodeLibrary(const std::string& lookup_name, NodeFactory& factory);
 
   /// Lookup names of every declared node library.
