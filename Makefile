@@ -26,7 +26,9 @@ DEB_PACKAGES := \
   libtf2-ros-dev libtf2-eigen-dev ros-message-generation ros-std-msgs ros-actionlib-msgs \
   ros-geometry-msgs ros-sensor-msgs ros-rosgraph-msgs libstd-srvs-dev ros-std-srvs python3-std-srvs \
   libtinyxml2-dev libsqlite3-dev libeigen3-dev libyaml-cpp-dev \
+  libapriltag-dev libopencv-core-dev libopencv-imgproc-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
+  libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   clang libclang-rt-14-dev clang-format util-linux
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
@@ -87,13 +89,17 @@ bench: build
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_engine --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_adaptive --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_perception --benchmark_min_time=0.2
+	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_planning --benchmark_min_time=0.2
 
-# libFuzzer on the XML loader and the script parser, FUZZ_SECONDS each. Crashes land in
-# build-fuzz/artifacts; copy each into test/fuzz/<target>_corpus/ so `make test` replays it.
+# libFuzzer on the XML loader, the script parser and adaptive tasks, FUZZ_SECONDS each.
+# Undefined behaviour stops the run like a crash (-fno-sanitize-recover), so it leaves an
+# input behind. Crashes land in build-fuzz/artifacts; copy each into
+# test/fuzz/<target>_corpus/ so `make test` replays it.
 fuzz: $(SETUP_STAMP)
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DADAPTIVE_BT_ROS_FREE_ONLY=ON -DADAPTIVE_BT_FUZZ=ON \
 	  -DADAPTIVE_BT_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_xml_loader fuzz_script_parser fuzz_adaptive_task
 	@mkdir -p $(FUZZ_DIR)/artifacts $(FUZZ_DIR)/corpus/xml $(FUZZ_DIR)/corpus/script $(FUZZ_DIR)/corpus/adaptive
 	$(FUZZ_DIR)/fuzz/fuzz_xml_loader -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
@@ -112,7 +118,8 @@ run: build
 	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml 2>/dev/null
 
 format:
-	find core plugins conditions strategies sim nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+	find core plugins conditions strategies sim perception nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+	find core plugins conditions strategies sim planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)

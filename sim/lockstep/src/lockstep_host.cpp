@@ -5,9 +5,11 @@
 #include "adaptive_bt/lockstep/sim_arm_motion.h"
 #include "adaptive_bt/lockstep/sim_base_motion.h"
 #include "adaptive_bt/lockstep/sim_clock.h"
+#include "adaptive_bt/lockstep/sim_device_perception.h"
 #include "adaptive_bt/lockstep/sim_device_state_source.h"
 #include "adaptive_bt/lockstep/sim_gripper.h"
 #include "adaptive_bt/lockstep/sim_joint_state_source.h"
+#include "adaptive_bt/lockstep/sim_motion_planner.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt::lockstep
@@ -30,7 +32,10 @@ LockstepHost::LockstepHost(sim::SceneConfig scene, std::shared_ptr<const PluginC
   resources_->add<ArmMotion>(std::make_shared<SimArmMotion>(sim_));
   resources_->add<GripperControl>(std::make_shared<SimGripper>(sim_));
   resources_->add<BaseMotion>(std::make_shared<SimBaseMotion>(sim_));
+  resources_->add<MotionPlanner>(std::make_shared<SimMotionPlanner>(sim_));
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
+  perception_ = std::make_shared<SimDevicePerception>(sim_);
+  resources_->add<DevicePerception>(perception_);
 
   runtime_ = std::make_unique<AdaptiveRuntime>(resources_, std::move(catalog), std::move(options.store));
   runtime_->setOptions(options.runtime);
@@ -49,6 +54,7 @@ Tree LockstepHost::loadTree(const std::string& path)
 NodeStatus LockstepHost::step(Tree& tree)
 {
   sim_->step();
+  perception_->update();
   return tree.tickOnce();
 }
 
