@@ -30,15 +30,16 @@ endif()
 
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
-    sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen message_generation)
-  add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg)
-  add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action)
+    sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen tf2_msgs message_generation)
+  add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg
+    TaskProgress.msg TaskOutcome.msg JointHeadroom.msg TaskStatus.msg TreeState.msg RuntimeEvent.msg)
+  add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action RunTask.action)
   generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
   # What an integrator's package links: the engine, the experience store and the adaptive
   # runtime (the plugin API is header-only). Plugin libraries are not listed: pluginlib loads and
   # unloads them, so nobody may link them.
   catkin_package(
-    INCLUDE_DIRS core/include plugins/include
+    INCLUDE_DIRS core/include plugins/include nodelets/executor/include
     LIBRARIES adaptive_bt_core adaptive_bt_experience adaptive_bt_runtime
     CATKIN_DEPENDS roscpp pluginlib nodelet actionlib actionlib_msgs sensor_msgs std_msgs message_runtime)
   set(ABT_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
@@ -145,6 +146,11 @@ add_library(adaptive_bt_runtime
   plugins/src/runtime/nodes/task_recovery_node.cpp)
 target_link_libraries(adaptive_bt_runtime PUBLIC adaptive_bt_api)
 
+# The executor's core (ROS-free): goals on a tree document, cancel as stop with recovery,
+# feedback and results; the ROS executor in nodelets/executor/ wraps it.
+add_library(adaptive_bt_executor plugins/src/executor/task_executor.cpp)
+target_link_libraries(adaptive_bt_executor PUBLIC adaptive_bt_runtime)
+
 #------------------------------------------------------------------------ shipped plugins
 # One library per kind of shipped plugin. The classes build ROS-free (a static library, also
 # tested under sanitizers); the pluginlib library adds only the export macros, generated from
@@ -182,6 +188,10 @@ abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies
   SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/subtree_strategy.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
+abt_plugin_library(robot_actions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/robot_actions/include
+  SOURCES plugins/robot_actions/src/robot_actions_library.cpp plugins/robot_actions/src/move_arm_to_joints_node.cpp
+          plugins/robot_actions/src/gripper_node.cpp plugins/robot_actions/src/walk_base_node.cpp
+          plugins/robot_actions/src/stop_arm_node.cpp plugins/robot_actions/src/is_grasping_node.cpp)
 
 # The same classes in-process, for tools and tests that run without pluginlib.
 set(ABT_REGISTRY_SOURCE ${ABT_GENERATED_DIR}/shipped_plugins.cpp)
@@ -247,6 +257,37 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   target_link_libraries(adaptive_bt_nodelets adaptive_bt_lockstep ${catkin_LIBRARIES})
   add_dependencies(adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
+  # The ROS executor (docs/executor.md): the robot interfaces over ROS, the resource providers,
+  # the RunTask server and the topics around the ROS-free TaskExecutor; loaded as
+  # adaptive_bt/ExecutorNodelet or run as the standalone `executor` node.
+  add_library(adaptive_bt_executor_ros
+    nodelets/executor/executor_host.cpp
+    nodelets/executor/executor_parameters.cpp
+    nodelets/executor/resources/ros_arm_motion.cpp
+    nodelets/executor/resources/ros_base_motion.cpp
+    nodelets/executor/resources/ros_clock.cpp
+    nodelets/executor/resources/ros_gripper_control.cpp
+    nodelets/executor/resources/ros_joint_state_source.cpp
+    nodelets/executor/resources/tf_device_state_source.cpp)
+  target_include_directories(adaptive_bt_executor_ros
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor/include>
+    PRIVATE ${CATKIN_DEVEL_PREFIX}/include ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+  target_link_libraries(adaptive_bt_executor_ros PUBLIC adaptive_bt_executor adaptive_bt_plugin_loader adaptive_bt_sim
+    ${catkin_LIBRARIES} PRIVATE adaptive_bt_experience)
+  add_dependencies(adaptive_bt_executor_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  add_library(adaptive_bt_executor_nodelets nodelets/executor/executor_nodelet.cpp
+    nodelets/executor/tf_device_state_provider.cpp)
+  target_include_directories(adaptive_bt_executor_nodelets PRIVATE ${CATKIN_DEVEL_PREFIX}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+  target_link_libraries(adaptive_bt_executor_nodelets adaptive_bt_executor_ros)
+  add_executable(executor nodelets/executor/executor_node.cpp)
+  target_include_directories(executor PRIVATE ${CATKIN_DEVEL_PREFIX}/include ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+  target_link_libraries(executor adaptive_bt_executor_ros)
+  add_executable(run_task tools/run_task.cpp)
+  target_include_directories(run_task PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(run_task ${catkin_LIBRARIES})
+  add_dependencies(run_task ${PROJECT_NAME}_generate_messages_cpp)
+
   # Tools load every plugin, ours included, through pluginlib, as an integrator's would be.
   add_executable(bt_run tools/bt_run.cpp)
   target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
@@ -273,6 +314,9 @@ target_compile_definitions(perception_eval PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRE
 # source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
 # (plugin libraries), ahead of whatever the caller already has.
 set(ABT_TOOLS bt_run experience sim_demo perception_eval)
+if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+  list(APPEND ABT_TOOLS executor run_task)
+endif()
 foreach(tool ${ABT_TOOLS})
   set(ABT_TOOL_NAME ${tool})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_wrapper.sh.in ${CMAKE_BINARY_DIR}/bin/${tool} @ONLY
@@ -347,6 +391,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(plugin_errors_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(stop_with_recovery_test test/unit/stop_with_recovery_test.cpp)
   target_link_libraries(stop_with_recovery_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(task_executor_test test/unit/task_executor_test.cpp)
+  target_link_libraries(task_executor_test adaptive_bt_executor adaptive_bt_shipped_registry)
+  # The generic robot actions in lockstep, and a task whose setup they make under the executor.
+  abt_add_unit_test(robot_actions_test test/unit/robot_actions_test.cpp)
+  target_link_libraries(robot_actions_test adaptive_bt_lockstep adaptive_bt_executor adaptive_bt_shipped_registry)
   # The runtime's pipeline, stage by stage.
   abt_add_unit_test(adaptive_task_spec_test test/unit/adaptive_task_spec_test.cpp)
   target_link_libraries(adaptive_task_spec_test adaptive_bt_runtime adaptive_bt_shipped_registry)
@@ -442,6 +491,23 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
         FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}" TIMEOUT 300)
     endforeach()
 
+    # The executor (docs/executor.md) under a master, in one manager with the simulated
+    # hardware: the real run, cancel with recovery, the standalone executor killed (heartbeat).
+    foreach(ex_case run_task cancel heartbeat plugins)
+      add_rostest_gtest(executor_${ex_case}_rostest test/integration/executor_${ex_case}.test
+        test/integration/executor_${ex_case}_rostest.cpp)
+      target_include_directories(executor_${ex_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+      target_link_libraries(executor_${ex_case}_rostest adaptive_bt_sim adaptive_bt_experience ${catkin_LIBRARIES}
+        GTest::gtest)
+      add_dependencies(executor_${ex_case}_rostest adaptive_bt_nodelets adaptive_bt_executor_nodelets executor
+        ${ABT_SHIPPED_LIBRARIES} ${PROJECT_NAME}_generate_messages_cpp)
+      set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
+        ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+    endforeach()
+    # The integrator's plugins and the bad starts need the test plugin package.
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_plugins.test PROPERTIES
+      FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
     target_link_libraries(plugin_rostest adaptive_bt_runtime adaptive_bt_plugin_loader GTest::gtest)
@@ -502,8 +568,13 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-  install(TARGETS bt_run experience sim_demo perception_eval RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS adaptive_bt_executor adaptive_bt_executor_ros adaptive_bt_executor_nodelets
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(TARGETS bt_run experience sim_demo perception_eval executor run_task
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # The plugin API and what it stands on; shipped plugins' headers stay private to their libraries.
-  install(DIRECTORY core/include/ plugins/include/ plugins/loader/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(DIRECTORY core/include/ plugins/include/ plugins/loader/include/ nodelets/executor/include/
+    DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
   install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

@@ -43,12 +43,25 @@
     <description>The scripted test leaves of bt_run (TestAction, TestCondition, TestHasKey) as a node library.</description>
   </class>
 </library>
+<library path="lib/libadaptive_bt_robot_actions">
+  <class name="adaptive_bt/RobotActionsLibrary" type="adaptive_bt::robot_actions::RobotActionsLibrary" base_class_type="adaptive_bt::NodeLibrary">
+    <description>Generic robot actions on the robot interfaces: move the arm to joints, open and close the gripper, walk the base, stop the arm, is grasping.</description>
+  </class>
+</library>
 <library path="lib/libadaptive_bt_nodelets">
   <class name="adaptive_bt/HardwareNodelet" type="adaptive_bt::nodelets::HardwareNodelet" base_class_type="nodelet::Nodelet">
     <description>Runs a Hardware backend at its control rate and serves joint states, tf, /clock and the arm, gripper and base actions.</description>
   </class>
   <class name="adaptive_bt/SimHardware" type="adaptive_bt::nodelets::SimHardware" base_class_type="adaptive_bt::Hardware">
     <description>The simulated Z1 on its quadruped base, with devices and objects from a scene YAML, as Hardware.</description>
+  </class>
+</library>
+<library path="lib/libadaptive_bt_executor_nodelets">
+  <class name="adaptive_bt/ExecutorNodelet" type="adaptive_bt::nodelets::ExecutorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Runs behavior trees with adaptive tasks on the robot: RunTask goals, ticks on joint states, the heartbeat, status topics.</description>
+  </class>
+  <class name="adaptive_bt/TfDeviceStateProvider" type="adaptive_bt::nodelets::TfDeviceStateProvider" base_class_type="adaptive_bt::ResourceProvider">
+    <description>A valve's handle angle from the hardware nodelet's tf frame, as the executor's DeviceStateSource.</description>
   </class>
 </library>
 </class_libraries>

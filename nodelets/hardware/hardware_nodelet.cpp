@@ -11,7 +11,8 @@
 //   heartbeat_timeout_s: 0.5            the arm stops when the executor's heartbeat
 //   require_heartbeat: true             (std_msgs/Empty on `heartbeat`) stops arriving
 // Fault latch (private): `~fault` (adaptive_bt/HardwareFault, latched) and `~reset`
-// (std_srvs/Trigger); see docs/sim.md.
+// (std_srvs/Trigger); see docs/sim.md. With SimHardware, `~damage_events` (std_msgs/UInt32,
+// latched): the simulator's damage events so far, for tests that must see none.
 //
 // Threading: the control loop owns the hardware; action, heartbeat and reset callbacks
 // (manager threads) call into it and hand it goals under `mutex_`, so the backend is never
@@ -27,6 +28,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Empty.h>
+#include <std_msgs/UInt32.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -165,7 +167,11 @@ private:
     try
     {
       if (type == "adaptive_bt/SimHardware")
-        hw_ = std::make_shared<SimHardware>();
+      {
+        auto sim_hardware = std::make_shared<SimHardware>();
+        sim_hardware_ = sim_hardware.get();
+        hw_ = sim_hardware;
+      }
       else
       {
         loader_ = std::make_unique<pluginlib::ClassLoader<Hardware>>("adaptive_bt", "adaptive_bt::Hardware");
@@ -194,6 +200,8 @@ private:
     if (simulated_)
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     fault_pub_ = pnh.advertise<adaptive_bt::HardwareFault>("fault", 1, true);
+    if (sim_hardware_)
+      damage_pub_ = pnh.advertise<std_msgs::UInt32>("damage_events", 1, true);
     reset_service_ = pnh.advertiseService("reset", &HardwareNodelet::resetCb, this);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -509,6 +517,7 @@ private:
       std::vector<NamedFrame> frames;
       bool have_reading = false;
       bool commands_halted = false;
+      int damage_events = published_damage_events_;
       try
       {
         {
@@ -530,10 +539,19 @@ private:
             latchFaultLocked(BackendError("the control loop", ex.what()), outbox);
           }
           commands_halted = fault_ && fault_->commands_halted;
+          if (sim_hardware_)
+            damage_events = sim_hardware_->simulator().damageEvents();
         }
         outbox.send();
         if (have_reading)
           publish(state, frames);
+        if (damage_events != published_damage_events_)
+        {
+          published_damage_events_ = damage_events;
+          std_msgs::UInt32Ptr msg(new std_msgs::UInt32);
+          msg->data = uint32_t(damage_events);
+          damage_pub_.publish(msg);
+        }
       }
       catch (const std::exception& ex)
       {
@@ -686,6 +704,8 @@ private:
 
   std::unique_ptr<pluginlib::ClassLoader<Hardware>> loader_;  // outlives hw_
   std::shared_ptr<Hardware> hw_;
+  SimHardware* sim_hardware_ = nullptr;  // hw_ when it is the simulator
+  int published_damage_events_ = -1;     // control thread only
   double period_s_ = 0.0;
   bool simulated_ = false;
   double real_time_factor_ = 1.0;
@@ -693,7 +713,7 @@ private:
   double heartbeat_timeout_s_ = 0.5;
   bool require_heartbeat_ = true;
 
-  ros::Publisher joint_pub_, clock_pub_, fault_pub_;
+  ros::Publisher joint_pub_, clock_pub_, fault_pub_, damage_pub_;
   ros::Subscriber heartbeat_sub_;
   ros::ServiceServer reset_service_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;

@@ -1,0 +1,207 @@
+#include "executor_parameters.h"
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace adaptive_bt::nodelets
+{
+namespace
+{
+std::string typeName(const XmlRpc::XmlRpcValue& v)
+{
+  switch (v.getType())
+  {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "a boolean";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "an integer";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "a number";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a dictionary";
+    default:
+      return "a value of another type";
+  }
+}
+
+[[noreturn]] void fail(const std::string& name, const std::string& what)
+{
+  throw std::runtime_error("parameter ~" + name + ": " + what);
+}
+
+/// Reads ~name when it is set; false when it is not.
+bool lookup(const ros::NodeHandle& pnh, const std::string& name, XmlRpc::XmlRpcValue& value)
+{
+  return pnh.getParam(name, value);
+}
+
+void readString(const ros::NodeHandle& pnh, const std::string& name, std::string& out, bool required = false)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!lookup(pnh, name, v))
+  {
+    if (required)
+      fail(name, "not set; expected a string");
+    return;
+  }
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+    fail(name, "is " + typeName(v) + "; expected a string");
+  out = static_cast<std::string>(v);
+  if (required && out.empty())
+    fail(name, "is empty; expected a string");
+}
+
+void readBool(const ros::NodeHandle& pnh, const std::string& name, bool& out)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!lookup(pnh, name, v))
+    return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+    fail(name, "is " + typeName(v) + "; expected true or false");
+  out = static_cast<bool>(v);
+}
+
+void readRate(const ros::NodeHandle& pnh, const std::string& name, double& out)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!lookup(pnh, name, v))
+    return;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    out = static_cast<int>(v);
+  else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    out = static_cast<double>(v);
+  else
+    fail(name, "is " + typeName(v) + "; expected a rate in Hz");
+  if (!(out > 0.0) || !std::isfinite(out))
+    fail(name, "is " + std::to_string(out) + "; expected a rate above 0 Hz");
+}
+
+int64_t readInt(const ros::NodeHandle& pnh, const std::string& name, int64_t fallback, int64_t min_value)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!lookup(pnh, name, v))
+    return fallback;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
+    fail(name, "is " + typeName(v) + "; expected a whole number");
+  const int64_t out = static_cast<int>(v);
+  if (out < min_value)
+    fail(name, "is " + std::to_string(out) + "; expected at least " + std::to_string(min_value));
+  return out;
+}
+
+/// "my_pkg/ToolChangerProvider" → "tool_changer_provider".
+std::string defaultProviderName(const std::string& type)
+{
+  const std::string cls = type.substr(type.find('/') == std::string::npos ? 0 : type.find('/') + 1);
+  std::string out;
+  for (size_t i = 0; i < cls.size(); ++i)
+  {
+    const char c = cls[i];
+    if (std::isupper(static_cast<unsigned char>(c)))
+    {
+      if (i > 0)
+        out += '_';
+      out += char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    else
+      out += c;
+  }
+  return out;
+}
+}  // namespace
+
+ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
+{
+  ExecutorParameters p;
+  readString(pnh, "tree", p.tree, true);
+
+  XmlRpc::XmlRpcValue v;
+  if (lookup(pnh, "plugins", v))
+  {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      fail("plugins", "is " + typeName(v) + "; expected a list of lookup names, e.g. [my_pkg/MyNodes]");
+    for (int i = 0; i < v.size(); ++i)
+    {
+      if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(v[i]).empty())
+        fail("plugins[" + std::to_string(i) + "]", "is " + typeName(v[i]) + "; expected a lookup name (pkg/Class)");
+      p.plugins.push_back(static_cast<std::string>(v[i]));
+    }
+  }
+  if (lookup(pnh, "resource_providers", v))
+  {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      fail("resource_providers", "is " + typeName(v) + "; expected a list of {name: N, type: pkg/Class} or pkg/Class");
+    for (int i = 0; i < v.size(); ++i)
+    {
+      const std::string where = "resource_providers[" + std::to_string(i) + "]";
+      ProviderSpec spec;
+      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeString)
+      {
+        spec.type = static_cast<std::string>(v[i]);
+        spec.name = defaultProviderName(spec.type);
+      }
+      else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeStruct)
+      {
+        for (auto it = v[i].begin(); it != v[i].end(); ++it)
+          if (it->first != "name" && it->first != "type")
+            fail(where, "has the key '" + it->first + "'; expected only name and type");
+        if (!v[i].hasMember("type") || v[i]["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
+          fail(where, "has no string 'type'; expected {name: N, type: pkg/Class}");
+        spec.type = static_cast<std::string>(v[i]["type"]);
+        if (v[i].hasMember("name"))
+        {
+          if (v[i]["name"].getType() != XmlRpc::XmlRpcValue::TypeString)
+            fail(where + ".name", "is " + typeName(v[i]["name"]) + "; expected a string");
+          spec.name = static_cast<std::string>(v[i]["name"]);
+        }
+        else
+          spec.name = defaultProviderName(spec.type);
+      }
+      else
+        fail(where, "is " + typeName(v[i]) + "; expected {name: N, type: pkg/Class} or pkg/Class");
+      if (spec.type.empty() || spec.name.empty())
+        fail(where, "has an empty name or type");
+      for (const auto& other : p.resource_providers)
+        if (other.name == spec.name)
+          fail(where, "repeats the name '" + spec.name + "'; each provider needs its own (its parameters are ~NAME/)");
+      p.resource_providers.push_back(spec);
+    }
+  }
+
+  readString(pnh, "experience", p.experience);
+  if (p.experience.empty())
+    fail("experience", "is empty; expected an SQLite file, or :memory:");
+  readString(pnh, "run", p.runtime.run);
+  p.runtime.run = p.runtime.run.empty() ? "executor" : p.runtime.run;
+  readString(pnh, "ablation", p.runtime.ablation);
+  readString(pnh, "device_instance", p.runtime.device_instance);
+  p.runtime.seed = uint64_t(readInt(pnh, "seed", 0, 0));
+  p.runtime.trial_index = int(readInt(pnh, "trial_index", 0, 0));
+  readBool(pnh, "include_earlier_trials", p.runtime.include_earlier_trials);
+  readRate(pnh, "min_tick_rate_hz", p.min_tick_rate_hz);
+  readRate(pnh, "heartbeat_rate_hz", p.heartbeat_rate_hz);
+  readRate(pnh, "status_rate_hz", p.status_rate_hz);
+  const std::pair<const char*, std::string*> names[] = {
+    { "joint_states_topic", &p.joint_states_topic }, { "arm_action", &p.arm_action },
+    { "gripper_action", &p.gripper_action },         { "base_action", &p.base_action },
+    { "heartbeat_topic", &p.heartbeat_topic },       { "fault_topic", &p.fault_topic },
+    { "gripper_joint", &p.gripper_joint },
+  };
+  for (const auto& [name, value] : names)
+  {
+    readString(pnh, name, *value);
+    if (value->empty())
+      fail(name, "is empty; expected a name");
+  }
+  return p;
+}
+
+}  // namespace adaptive_bt::nodelets

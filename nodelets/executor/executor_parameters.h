@@ -1,0 +1,45 @@
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/adaptive_runtime.h"
+
+namespace adaptive_bt::nodelets
+{
+/// A resource provider named in `~resource_providers`.
+struct ProviderSpec
+{
+  std::string name;
+  std::string type;
+};
+
+/// The executor's private parameters (docs/executor.md), read and checked before anything is
+/// created. Every problem names the parameter and what was expected.
+struct ExecutorParameters
+{
+  std::string tree;                     ///< ~tree: the tree document (required)
+  std::vector<std::string> plugins;     ///< ~plugins: lookup names to load or check
+  std::string experience = ":memory:";  ///< ~experience: SQLite file, ":memory:" by default
+  RuntimeOptions runtime;           ///< ~run, ~ablation, ~device_instance, ~seed, ~trial_index, ~include_earlier_trials
+  double min_tick_rate_hz = 50.0;   ///< ~min_tick_rate_hz: ticks without joint states
+  double heartbeat_rate_hz = 20.0;  ///< ~heartbeat_rate_hz
+  double status_rate_hz = 10.0;     ///< ~status_rate_hz: ~status with the headroom
+  std::vector<ProviderSpec> resource_providers;  ///< ~resource_providers
+  // Where the hardware is (resolved in the executor's namespace).
+  std::string joint_states_topic = "joint_states";
+  std::string arm_action = "arm/execute_trajectory";
+  std::string gripper_action = "gripper/command";
+  std::string base_action = "base/navigate";
+  std::string heartbeat_topic = "heartbeat";
+  std::string fault_topic = "hardware/fault";
+  std::string gripper_joint = "jointGripper";
+};
+
+/// Reads ~… of `private_handle`; throws std::runtime_error "parameter ~NAME: what is wrong;
+/// expected …" at the first problem.
+ExecutorParameters readExecutorParameters(const ros::NodeHandle& private_handle);
+
+}  // namespace adaptive_bt::nodelets

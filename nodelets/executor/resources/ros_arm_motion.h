@@ -1,0 +1,67 @@
+#pragma once
+
+#include <actionlib/client/simple_action_client.h>
+#include <ros/node_handle.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "adaptive_bt/ExecuteJointTrajectoryAction.h"
+#include "adaptive_bt/robot_resources.h"
+#include "ros_joint_state_source.h"
+
+namespace adaptive_bt::nodelets
+{
+/// ArmMotion as an actionlib client of the hardware nodelet's `arm/execute_trajectory`, in the
+/// same states and messages as the lockstep SimArmMotion:
+/// - start() checks what the arm would refuse at once (a waypoint of the wrong length, NaN, a
+///   target beyond a joint's limits, times not increasing) and returns why; otherwise it sends
+///   the goal and the state is RUNNING at once. What only the hardware can judge (a segment
+///   faster than the velocity limits, a latched fault) comes back as FAILED with the reason.
+/// - FAILED carries the action's error_string (an overload, a lost heartbeat, not arrived, a
+///   hardware fault); SUCCEEDED when the arm arrived; progress from the action's feedback.
+/// - cancel() cancels the goal and is CANCELED at once, as the simulator's executor is; the
+///   hardware stops the arm when the cancel arrives (within the manager, microseconds).
+/// currentPositions() reads the latest joint state (throws before the first one).
+/// Threading: tick thread; the client's callbacks are served by the same callback queue.
+class RosArmMotion : public ArmMotion
+{
+public:
+  struct Joint
+  {
+    std::string name;
+    double lower_rad;
+    double upper_rad;
+  };
+  RosArmMotion(ros::NodeHandle& nh, const std::string& action, std::vector<Joint> joints,
+               std::shared_ptr<const RosJointStateSource> joint_states);
+
+  const std::vector<std::string>& jointNames() const override { return names_; }
+  std::vector<double> currentPositions() const override;
+  std::pair<double, double> jointLimits(size_t index) const override;
+  std::string start(const std::vector<std::vector<double>>& positions,
+                    const std::vector<double>& times_from_start_s) override;
+  MotionStatus status() const override { return status_; }
+  void cancel() override;
+
+  bool isServerConnected() const { return client_.isServerConnected(); }
+  /// The action's resolved name, for messages.
+  const std::string& actionName() const { return action_; }
+
+private:
+  using Action = adaptive_bt::ExecuteJointTrajectoryAction;
+  void doneCb(const actionlib::SimpleClientGoalState& state,
+              const adaptive_bt::ExecuteJointTrajectoryResultConstPtr& result);
+  void feedbackCb(const adaptive_bt::ExecuteJointTrajectoryFeedbackConstPtr& feedback);
+
+  actionlib::SimpleActionClient<Action> client_;
+  std::string action_;
+  std::vector<std::string> names_;
+  std::vector<Joint> joints_;
+  std::shared_ptr<const RosJointStateSource> joint_states_;
+  MotionStatus status_;
+};
+
+}  // namespace adaptive_bt::nodelets

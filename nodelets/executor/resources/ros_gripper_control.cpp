@@ -1,0 +1,54 @@
+#include "ros_gripper_control.h"
+
+#include <ros/console.h>
+
+#include <limits>
+
+namespace adaptive_bt::nodelets
+{
+RosGripperControl::RosGripperControl(ros::NodeHandle& nh, const std::string& action, std::string gripper_joint,
+                                     std::shared_ptr<const RosJointStateSource> joint_states)
+    : client_(nh, action, false),
+      action_(nh.resolveName(action)),
+      joint_(std::move(gripper_joint)),
+      joint_states_(std::move(joint_states))
+{
+}
+
+void RosGripperControl::command(bool close, double max_effort_nm)
+{
+  if (!close)
+    grasping_ = false;
+  if (!client_.isServerConnected())
+  {
+    ROS_ERROR("GripperControl: the gripper action %s is not connected; the %s command is dropped", action_.c_str(),
+              close ? "close" : "open");
+    return;
+  }
+  adaptive_bt::GripperCommandGoal goal;
+  goal.close = close;
+  goal.max_effort = max_effort_nm;
+  client_.sendGoal(
+      goal,
+      [this](const actionlib::SimpleClientGoalState& state, const adaptive_bt::GripperCommandResultConstPtr& result)
+      {
+        if (state == actionlib::SimpleClientGoalState::SUCCEEDED && result)
+          grasping_ = result->grasped;
+      });
+}
+
+double RosGripperControl::position() const
+{
+  const JointStateReading& r = joint_states_->latest();
+  if (joint_index_ >= r.names.size() || r.names[joint_index_] != joint_)
+  {
+    joint_index_ = 0;
+    while (joint_index_ < r.names.size() && r.names[joint_index_] != joint_)
+      ++joint_index_;
+  }
+  if (joint_index_ >= r.names.size() || joint_index_ >= r.position_rad.size())
+    return std::numeric_limits<double>::quiet_NaN();
+  return r.position_rad[joint_index_];
+}
+
+}  // namespace adaptive_bt::nodelets

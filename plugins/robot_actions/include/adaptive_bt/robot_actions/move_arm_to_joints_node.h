@@ -1,0 +1,31 @@
+#pragma once
+
+#include <memory>
+
+#include "adaptive_bt/core/tree_node.h"
+#include "adaptive_bt/robot_resources.h"
+
+namespace adaptive_bt::robot_actions
+{
+/// Moves the arm to a joint configuration in one segment (ArmMotion).
+/// - onStart: checks the target (one position per arm joint, finite) and starts the motion;
+///   the arm's refusal throws, naming the node and the reason.
+/// - onRunning: SUCCESS when the motion succeeded; FAILURE when the robot stopped it (its
+///   message says why) or it was cancelled elsewhere; RUNNING while it moves.
+/// - onHalted: cancels the motion (the arm stops where it is).
+class MoveArmToJointsNode : public StatefulActionNode
+{
+public:
+  MoveArmToJointsNode(const std::string& name, const NodeConfig& config, std::shared_ptr<ArmMotion> arm);
+  static PortsList providedPorts();
+
+protected:
+  NodeStatus onStart() override;
+  NodeStatus onRunning() override;
+  void onHalted() override;
+
+private:
+  std::shared_ptr<ArmMotion> arm_;
+};
+
+}  // namespace adaptive_bt::robot_actions

@@ -1,0 +1,587 @@
+#include "adaptive_bt/executor/task_executor.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "adaptive_bt/core/xml_document.h"
+#include "adaptive_bt/robot_resources.h"
+
+namespace adaptive_bt
+{
+const char* toStr(GoalState state)
+{
+  switch (state)
+  {
+    case GoalState::PENDING:
+      return "pending";
+    case GoalState::ACTIVE:
+      return "active";
+    case GoalState::STOPPING:
+      return "stopping";
+    case GoalState::SUCCEEDED:
+      return "succeeded";
+    case GoalState::ABORTED:
+      return "aborted";
+    case GoalState::PREEMPTED:
+      return "preempted";
+  }
+  return "?";
+}
+
+namespace
+{
+std::string joined(const std::vector<std::string>& names)
+{
+  std::string out;
+  for (const auto& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? std::string("(none)") : out;
+}
+
+std::string readDocument(const TreeDocument& document)
+{
+  if (document.path.empty())
+    return document.text;
+  std::ifstream in(document.path);
+  if (!in)
+    throw LoadError(document.path, 0, "cannot read the tree file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A blackboard key as a goal may name it: not empty, no blanks, none of the characters the
+/// XML port syntax gives a meaning ({, }, =).
+bool isValidKey(const std::string& key)
+{
+  if (key.empty())
+    return false;
+  for (char c : key)
+    if (std::isspace(static_cast<unsigned char>(c)) || c == '{' || c == '}' || c == '=')
+      return false;
+  return true;
+}
+}  // namespace
+
+struct TaskExecutor::Goal
+{
+  uint64_t id = 0;
+  std::string tree_id;
+  std::vector<Param> params;
+  std::vector<std::pair<std::string, double>> known_states;
+  GoalState state = GoalState::PENDING;
+  std::string cancel_reason;
+  std::vector<std::string> stopped_tasks;  ///< running when the stop was requested
+  std::vector<std::string> started_tasks;  ///< in the order they started
+  std::vector<std::string> plugin_errors;
+  // The observer refers to the tree: declared after it, so destroyed first.
+  Tree tree;
+  std::unique_ptr<TreeStateObserver> observer;
+};
+
+TaskExecutor::TaskExecutor(std::shared_ptr<AdaptiveRuntime> runtime, std::shared_ptr<NodeFactory> factory,
+                           const TreeDocument& document, std::shared_ptr<const ResourceRegistry> resources)
+    : runtime_(std::move(runtime)), factory_(std::move(factory)), resources_(std::move(resources))
+{
+  if (!runtime_ || !factory_)
+    throw LogicError("TaskExecutor: the runtime and the factory must not be null");
+  document_name_ = document.path.empty() ? document.name : document.path;
+  const std::string text = readDocument(document);
+  // The document's own trees and its main tree, from its top level (includes and the
+  // strategies' subtrees are registered too, but are not goals one names).
+  const XmlElement root = parseXml(text, document_name_);
+  for (const XmlElement& child : root.children)
+    if (child.tag == "BehaviorTree")
+      if (const std::string* id = child.attribute("ID"))
+        tree_ids_.push_back(*id);
+  factory_->registerBehaviorTreeFromText(text, document_name_);
+  std::sort(tree_ids_.begin(), tree_ids_.end());
+  if (const std::string* main = root.attribute("main_tree_to_execute"))
+    main_tree_id_ = *main;
+  else if (tree_ids_.size() == 1)
+    main_tree_id_ = tree_ids_.front();
+  runtime_->setEventSink([this](const RuntimeEvent& event) { onEvent(event); });
+}
+
+TaskExecutor::~TaskExecutor()
+{
+  // The trees go before the runtime's sink refers to a dead executor.
+  active_.reset();
+  pending_.reset();
+  runtime_->setEventSink(nullptr);
+}
+
+//------------------------------------------------------------------------------------ goals
+
+std::string TaskExecutor::parseParams(const std::vector<std::string>& params, std::vector<Param>& blackboard,
+                                      std::vector<std::pair<std::string, double>>& known_states) const
+{
+  const std::string prefix = kKnownStatePrefix;
+  for (size_t i = 0; i < params.size(); ++i)
+  {
+    const std::string& p = params[i];
+    const std::string where = "parameter " + std::to_string(i + 1) + " '" + p + "'";
+    const size_t eq = p.find('=');
+    if (eq == std::string::npos)
+      return where + ": expected key=value";
+    const std::string key = p.substr(0, eq);
+    const std::string value = p.substr(eq + 1);
+    if (key.rfind(prefix, 0) == 0)
+    {
+      const std::string task = key.substr(prefix.size());
+      const auto tasks = runtime_->taskNames();
+      if (std::find(tasks.begin(), tasks.end(), task) == tasks.end())
+        return where + ": " + prefix + "TASK=VALUE names no adaptive task of the document; its tasks: " + joined(tasks);
+      double state = 0.0;
+      size_t used = 0;
+      try
+      {
+        state = std::stod(value, &used);
+      }
+      catch (const std::exception&)
+      {
+        used = 0;
+      }
+      if (used == 0 || used != value.size() || !std::isfinite(state))
+        return where + ": the known state of task '" + task + "' must be a finite number, not '" + value + "'";
+      known_states.emplace_back(task, state);
+      continue;
+    }
+    if (!isValidKey(key))
+      return where + ": '" + key + "' is not a blackboard key (expected a name without blanks, '{', '}' or '=')";
+    blackboard.push_back({ key, value });
+  }
+  return "";
+}
+
+TaskExecutor::StartResult TaskExecutor::start(const std::string& tree_id, const std::vector<std::string>& params)
+{
+  StartResult out;
+  const std::string id = tree_id.empty() ? main_tree_id_ : tree_id;
+  if (id.empty())
+  {
+    out.message = document_name_ +
+                  " names no main tree (main_tree_to_execute) and defines several; name one of: " + joined(tree_ids_);
+    return out;
+  }
+  if (std::find(tree_ids_.begin(), tree_ids_.end(), id) == tree_ids_.end())
+  {
+    out.message = "unknown tree '" + id + "'; " + document_name_ + " defines: " + joined(tree_ids_);
+    return out;
+  }
+  auto goal = std::make_unique<Goal>();
+  out.message = parseParams(params, goal->params, goal->known_states);
+  if (!out.message.empty())
+    return out;
+  goal->id = next_goal_++;
+  goal->tree_id = id;
+  out.goal = goal->id;
+  if (!active_)
+  {
+    out.message = activate(*goal);
+    if (!out.message.empty())
+      return out;
+    active_ = std::move(goal);
+    out.accepted = true;
+    return out;
+  }
+  if (pending_)
+    endPendingGoal("replaced by a newer goal before it started");
+  pending_ = std::move(goal);
+  out.accepted = true;
+  if (active_->state == GoalState::ACTIVE)
+    cancel(active_->id, "preempted by a newer goal");
+  return out;
+}
+
+std::string TaskExecutor::activate(Goal& goal)
+{
+  progress_.clear();
+  ++progress_revision_;
+  for (const auto& [task, state] : goal.known_states)
+    runtime_->setKnownInitialState(task, state);
+  try
+  {
+    goal.tree = factory_->createTree(goal.tree_id);
+  }
+  catch (const std::exception& ex)
+  {
+    for (const auto& [task, state] : goal.known_states)
+      runtime_->setKnownInitialState(task, std::nullopt);
+    return "tree '" + goal.tree_id + "' cannot be built: " + ex.what();
+  }
+  for (const Param& p : goal.params)
+  {
+    try
+    {
+      goal.tree.rootBlackboard()->set<std::string>(p.key, p.value);
+    }
+    catch (const std::exception& ex)
+    {
+      for (const auto& [task, state] : goal.known_states)
+        runtime_->setKnownInitialState(task, std::nullopt);
+      goal.tree = Tree();
+      return "parameter '" + p.key + "=" + p.value + "' of tree '" + goal.tree_id + "': " + ex.what();
+    }
+  }
+  // The adaptive tasks of this tree, in tick order, for the feedback.
+  goal.tree.applyVisitor(
+      [this](TreeNode& node)
+      {
+        if (node.registrationName() != "AttemptLoop")
+          return;
+        if (const std::string* task = findRemap(node.config().input_ports, "task"))
+          if (!progressOf(*task))
+          {
+            TaskProgress p;
+            p.task = *task;
+            progress_.push_back(p);
+          }
+      });
+  goal.observer = std::make_unique<TreeStateObserver>(goal.tree);
+  tree_state_.clear();
+  ++tree_state_revision_;
+  goal.state = GoalState::ACTIVE;
+  return "";
+}
+
+void TaskExecutor::activatePending()
+{
+  while (!active_ && pending_)
+  {
+    std::unique_ptr<Goal> goal = std::move(pending_);
+    const std::string why = activate(*goal);
+    if (why.empty())
+    {
+      active_ = std::move(goal);
+      return;
+    }
+    endUnstarted(*goal, GoalState::ABORTED, why);
+  }
+}
+
+void TaskExecutor::endUnstarted(const Goal& goal, GoalState state, const std::string& reason)
+{
+  GoalResult r;
+  r.goal = goal.id;
+  r.tree_id = goal.tree_id;
+  r.state = state;
+  r.exit_reason = reason;
+  ended_.push_back(std::move(r));
+}
+
+void TaskExecutor::endPendingGoal(const std::string& reason)
+{
+  endUnstarted(*pending_, GoalState::PREEMPTED, reason);
+  pending_.reset();
+}
+
+bool TaskExecutor::cancel(uint64_t goal, const std::string& reason)
+{
+  if (pending_ && pending_->id == goal)
+  {
+    endPendingGoal("cancelled before it started: " + reason);
+    return true;
+  }
+  if (!active_ || active_->id != goal)
+    return false;
+  if (active_->state != GoalState::ACTIVE)
+    return true;  // already stopping
+  active_->cancel_reason = reason;
+  for (const auto& task : runtime_->taskNames())
+    if (const TaskReport* r = runtime_->report(task); r && r->running)
+      active_->stopped_tasks.push_back(task);
+  if (runtime_->requestStopAll(reason) == 0)
+  {
+    // Nothing to recover: stop everything at once (the actions cancel their motions).
+    active_->stopped_tasks.clear();
+    try
+    {
+      active_->tree.haltTree();
+    }
+    catch (const std::exception& ex)
+    {
+      failClosed(std::string("halting it threw: ") + ex.what());
+      return true;
+    }
+    finish(GoalState::PREEMPTED, "cancelled: " + reason);
+    activatePending();
+    return true;
+  }
+  active_->state = GoalState::STOPPING;
+  return true;
+}
+
+void TaskExecutor::cancelAll(const std::string& reason)
+{
+  if (pending_)
+    endPendingGoal("cancelled before it started: " + reason);
+  if (active_)
+    cancel(active_->id, reason);
+}
+
+void TaskExecutor::haltNow(const std::string& reason, bool aborted)
+{
+  if (pending_)
+    endPendingGoal("cancelled before it started: " + reason);
+  if (!active_)
+    return;
+  try
+  {
+    active_->tree.haltTree();
+  }
+  catch (const std::exception& ex)
+  {
+    failClosed(reason + "; halting the tree threw: " + ex.what());
+    return;
+  }
+  finish(aborted ? GoalState::ABORTED : GoalState::PREEMPTED, reason);
+}
+
+NodeStatus TaskExecutor::tick()
+{
+  if (!active_)
+  {
+    activatePending();
+    return NodeStatus::IDLE;
+  }
+  NodeStatus status = NodeStatus::IDLE;
+  try
+  {
+    status = active_->tree.tickOnce();
+  }
+  catch (const std::exception& ex)
+  {
+    failClosed(std::string("a tick threw: ") + ex.what());
+    activatePending();
+    return NodeStatus::FAILURE;
+  }
+  takeTreeState();
+  if (status == NodeStatus::RUNNING)
+  {
+    if (active_->state != GoalState::STOPPING)
+      return status;
+    for (const auto& task : active_->stopped_tasks)
+      if (const TaskReport* r = runtime_->report(task); r && r->running)
+        return status;
+    // Every stopped task has recovered and ended: nothing of the cancelled goal may go on.
+    try
+    {
+      active_->tree.haltTree();
+    }
+    catch (const std::exception& ex)
+    {
+      failClosed(std::string("halting it after the recovery threw: ") + ex.what());
+      activatePending();
+      return NodeStatus::FAILURE;
+    }
+    finish(GoalState::PREEMPTED, "cancelled: " + active_->cancel_reason);
+    activatePending();
+    return NodeStatus::FAILURE;
+  }
+  // A cancelled goal is preempted however its root ended: in the tick where a stopped task
+  // ends, its parent may go on to the next child (a Fallback's), which must not make the
+  // cancelled goal a success.
+  if (active_->state == GoalState::STOPPING)
+    finish(GoalState::PREEMPTED, "cancelled: " + active_->cancel_reason);
+  else if (status == NodeStatus::SUCCESS)
+    finish(GoalState::SUCCEEDED, "");
+  else
+    finish(GoalState::ABORTED, "tree '" + active_->tree_id + "' returned " + toStr(status));
+  activatePending();
+  return status;
+}
+
+void TaskExecutor::failClosed(const std::string& what)
+{
+  std::string reason = "tree '" + active_->tree_id + "': " + what;
+  try
+  {
+    active_->tree.haltTree();
+    reason += "; the tree was halted";
+  }
+  catch (const std::exception& ex)
+  {
+    reason += std::string("; halting the tree threw too: ") + ex.what();
+  }
+  // Whatever the tree left moving is stopped, as the runtime does for a strategy that throws.
+  if (resources_)
+  {
+    try
+    {
+      if (ArmMotion* arm = resources_->find<ArmMotion>())
+        arm->cancel();
+      if (BaseMotion* base = resources_->find<BaseMotion>())
+        base->cancel();
+      reason += ", the arm and the base were stopped";
+    }
+    catch (const std::exception& ex)
+    {
+      reason += std::string("; stopping the arm or the base threw: ") + ex.what();
+    }
+  }
+  finish(GoalState::ABORTED, reason);
+}
+
+void TaskExecutor::finish(GoalState state, const std::string& reason)
+{
+  Goal& g = *active_;
+  GoalResult r;
+  r.goal = g.id;
+  r.tree_id = g.tree_id;
+  r.state = state;
+  r.success = state == GoalState::SUCCEEDED;
+  r.plugin_errors = g.plugin_errors;
+  std::string failed_tasks;
+  for (const auto& task : g.started_tasks)
+  {
+    const TaskReport* report = runtime_->report(task);
+    if (!report)
+      continue;
+    TaskOutcome o;
+    o.task = task;
+    o.success = report->success;
+    o.stopped = report->stopped;
+    o.counted_attempts = report->counted_attempts;
+    o.attempts = int(report->attempts.size());
+    o.exit_reason = report->exit_reason;
+    if (!o.success && !o.exit_reason.empty())
+      failed_tasks += "; task '" + task + "': " + o.exit_reason;
+    r.tasks.push_back(std::move(o));
+  }
+  if (!r.success)
+  {
+    r.exit_reason = reason + failed_tasks;
+    if (!g.plugin_errors.empty())
+      r.exit_reason += "; plugin error: " + g.plugin_errors.front();
+  }
+  for (const auto& [task, state] : g.known_states)
+    runtime_->setKnownInitialState(task, std::nullopt);
+  ended_.push_back(std::move(r));
+  active_.reset();
+  tree_state_.clear();
+  ++tree_state_revision_;
+}
+
+std::vector<GoalResult> TaskExecutor::takeEndedGoals()
+{
+  std::vector<GoalResult> out;
+  out.swap(ended_);
+  return out;
+}
+
+std::optional<uint64_t> TaskExecutor::activeGoal() const
+{
+  return active_ ? std::optional<uint64_t>(active_->id) : std::nullopt;
+}
+
+std::optional<uint64_t> TaskExecutor::pendingGoal() const
+{
+  return pending_ ? std::optional<uint64_t>(pending_->id) : std::nullopt;
+}
+
+std::optional<GoalState> TaskExecutor::goalState(uint64_t goal) const
+{
+  if (active_ && active_->id == goal)
+    return active_->state;
+  if (pending_ && pending_->id == goal)
+    return pending_->state;
+  return std::nullopt;
+}
+
+std::string TaskExecutor::activeTreeId() const
+{
+  return active_ ? active_->tree_id : std::string();
+}
+
+//--------------------------------------------------------------------- feedback and state
+
+TaskProgress* TaskExecutor::progressOf(const std::string& task)
+{
+  for (auto& p : progress_)
+    if (p.task == task)
+      return &p;
+  return nullptr;
+}
+
+void TaskExecutor::onEvent(const RuntimeEvent& e)
+{
+  if (active_)
+  {
+    if (e.type == RuntimeEvent::Type::TASK_STARTED &&
+        std::find(active_->started_tasks.begin(), active_->started_tasks.end(), e.task) == active_->started_tasks.end())
+      active_->started_tasks.push_back(e.task);
+    if (e.type == RuntimeEvent::Type::PLUGIN_ERROR)
+      active_->plugin_errors.push_back(e.plugin + ": " + e.reason);
+    TaskProgress* p = progressOf(e.task);
+    if (!p)
+    {
+      // A task the tree reaches in a way the scan did not see (a SubTree built lazily).
+      TaskProgress fresh;
+      fresh.task = e.task;
+      progress_.push_back(fresh);
+      p = &progress_.back();
+    }
+    switch (e.type)
+    {
+      case RuntimeEvent::Type::TASK_STARTED:
+        *p = TaskProgress();
+        p->task = e.task;
+        p->started = true;
+        p->running = true;
+        break;
+      case RuntimeEvent::Type::STRATEGY_SELECTED:
+        p->attempt = e.attempt_index + 1;
+        p->counted_attempts = e.counted_attempts;
+        p->strategy = e.selection.strategy;
+        p->parameter = e.selection.parameter;
+        p->explanation = e.selection.reason;
+        p->ended_by.clear();
+        p->end_reason.clear();
+        break;
+      case RuntimeEvent::Type::SELECTION_FAILED:
+        p->counted_attempts = e.counted_attempts;
+        p->strategy.clear();
+        p->explanation = e.selection.reason;
+        break;
+      case RuntimeEvent::Type::ATTEMPT_ENDED:
+        p->attempt = e.attempt_index + 1;
+        p->counted_attempts = e.counted_attempts;
+        p->ended_by = e.attempt.record.ended_by;
+        p->end_reason = e.attempt.record.reason;
+        break;
+      case RuntimeEvent::Type::TASK_ENDED:
+        p->running = false;
+        p->counted_attempts = e.counted_attempts;
+        break;
+      case RuntimeEvent::Type::STOP_REQUESTED:
+        p->end_reason = "stopping: " + e.reason;
+        break;
+      case RuntimeEvent::Type::PLUGIN_ERROR:
+        break;
+    }
+    ++progress_revision_;
+  }
+  if (listener_)
+    listener_(e);
+}
+
+void TaskExecutor::takeTreeState()
+{
+  if (!active_ || !active_->observer)
+    return;
+  std::vector<TreeStateObserver::NodeState> now = active_->observer->takeSnapshot();
+  bool changed = now.size() != tree_state_.size();
+  for (size_t i = 0; !changed && i < now.size(); ++i)
+    changed = now[i].status != tree_state_[i].status;
+  if (changed)
+  {
+    tree_state_ = std::move(now);
+    ++tree_state_revision_;
+  }
+}
+
+}  // namespace adaptive_bt

@@ -1,0 +1,199 @@
+// The executor with an integrator's plugins (test/test_plugins) loaded by lookup name, and
+// executors with bad input loaded into the same manager: each fails at start with one message
+// naming what is wrong and where, and the manager and the other nodelets keep running.
+#include <gtest/gtest.h>
+#include <nodelet/NodeletList.h>
+#include <nodelet/NodeletLoad.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
+
+#include <functional>
+
+#include "executor_test_helpers.h"
+
+namespace
+{
+using abt_test::waitFor;
+
+using abt_test::privateParam;
+
+/// Loads adaptive_bt/ExecutorNodelet as `name` into the test's manager, with the private
+/// parameters `set` writes.
+bool loadExecutor(const std::string& name, const std::function<void(ros::NodeHandle&)>& set)
+{
+  ros::NodeHandle private_ns(name);
+  set(private_ns);
+  nodelet::NodeletLoad load;
+  load.request.name = name;
+  load.request.type = "adaptive_bt/ExecutorNodelet";
+  return ros::service::call("/manager/load_nodelet", load) && load.response.success;
+}
+
+/// The fatal messages on /rosout.
+class FatalMessages
+{
+public:
+  explicit FatalMessages(ros::NodeHandle& nh) : log_(nh, "/rosout") {}
+  /// The first fatal message containing `text`, or "" when none came within `wall_s`.
+  std::string find(const std::string& text, double wall_s) const
+  {
+    std::string found;
+    waitFor(
+        [&]
+        {
+          for (const auto& m : log_.history())
+            if (m.level == rosgraph_msgs::Log::FATAL && m.msg.find(text) != std::string::npos)
+            {
+              found = m.msg;
+              return true;
+            }
+          return false;
+        },
+        wall_s);
+    return found;
+  }
+  std::vector<std::string> allFatal() const
+  {
+    std::vector<std::string> out;
+    for (const auto& m : log_.history())
+      if (m.level == rosgraph_msgs::Log::FATAL)
+        out.push_back(m.msg);
+    return out;
+  }
+
+private:
+  abt_test::LatestMessage<rosgraph_msgs::Log> log_;
+};
+
+std::unique_ptr<FatalMessages> g_fatal;
+
+struct BadCase
+{
+  std::string name;
+  std::function<void(ros::NodeHandle&)> set;
+  std::string expected;  ///< after "executor 'NAME': cannot start: "
+};
+
+}  // namespace
+
+TEST(ExecutorPlugins, AnIntegratorsStrategyRunsUnderTheExecutorByLookupName)
+{
+  abt_test::RunTaskClient client("/executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
+  abt_test::RunTaskGoal goal(client);
+  goal.send("", { "count=0", "expected=1" });
+  ASSERT_TRUE(goal.waitDone(60.0));
+  ASSERT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
+  const auto result = goal.result();
+  ASSERT_EQ(result->tasks.size(), 1u);
+  EXPECT_EQ(result->tasks[0].task, "count_task");
+  EXPECT_TRUE(result->tasks[0].success);
+  EXPECT_EQ(result->tasks[0].counted_attempts, 1);
+  EXPECT_TRUE(goal.sawStrategy("counting"));
+}
+
+TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
+{
+  const std::string good_tree = privateParam("good_tree");
+  const std::vector<std::string> good_plugins = { "adaptive_bt_test_plugins/CounterNodes" };
+  const std::vector<BadCase> cases = {
+    { "/no_tree_executor", [](ros::NodeHandle&) {}, "parameter ~tree: not set; expected a string" },
+    { "/missing_file_executor", [](ros::NodeHandle& p) { p.setParam("tree", "/nonexistent/tree.xml"); },
+      "parameter ~tree: the tree does not load: /nonexistent/tree.xml: cannot read the tree file" },
+    { "/bad_tree_executor", [](ros::NodeHandle& p) { p.setParam("tree", privateParam("bad_tree")); },
+      "parameter ~tree: the tree does not load: " + privateParam("bad_tree") + ":3: unknown node ID 'Sequnce'" },
+    { "/unlisted_library_executor", [&](ros::NodeHandle& p) { p.setParam("tree", good_tree); },
+      "unknown node ID 'adaptive_bt_test_plugins.Increment'" },
+    { "/unknown_plugin_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", std::vector<std::string> { "adaptive_bt_test_plugins/CounterNodes", "no_pkg/NoNodes" });
+      },
+      "parameter ~plugins[1]: unknown plugin 'no_pkg/NoNodes'; declared node libraries: " },
+    { "/plugins_as_text_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", "adaptive_bt_test_plugins/CounterNodes");
+      },
+      "parameter ~plugins: is a string; expected a list of lookup names" },
+    { "/bad_rate_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", good_plugins);
+        p.setParam("min_tick_rate_hz", -5.0);
+      },
+      "parameter ~min_tick_rate_hz: is -5.000000; expected a rate above 0 Hz" },
+    { "/unknown_provider_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", good_plugins);
+        p.setParam("resource_providers", std::vector<std::string> { "no_pkg/NoProvider" });
+      },
+      "parameter ~resource_providers[0]: unknown resource provider 'no_pkg/NoProvider'" },
+  };
+  for (const BadCase& c : cases)
+  {
+    ASSERT_TRUE(loadExecutor(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
+    const std::string prefix = "executor '" + c.name + "': cannot start: ";
+    const std::string message = g_fatal->find(prefix, 20.0);
+    ASSERT_FALSE(message.empty()) << c.name << ": no fatal message";
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << " said: " << message;
+    // One message per start.
+    int count = 0;
+    for (const auto& m : g_fatal->allFatal())
+      count += m.find(prefix) != std::string::npos;
+    EXPECT_EQ(count, 1) << c.name;
+  }
+  // The unknown plugin's message lists what is declared, the integrator's among them.
+  const std::string unknown = g_fatal->find("no_pkg/NoNodes", 1.0);
+  EXPECT_NE(unknown.find("adaptive_bt_test_plugins/CounterNodes"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("strategies: "), std::string::npos) << unknown;
+}
+
+TEST(ExecutorPlugins, TheManagerAndTheOtherNodeletsStayUp)
+{
+  ros::NodeHandle nh;
+  abt_test::LatestMessage<sensor_msgs::JointState> joints(nh, "/joint_states");
+  ASSERT_TRUE(waitFor([&] { return joints.count() > 10; }, 10.0)) << "the hardware nodelet stopped publishing";
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& names = list.response.nodelets;
+  EXPECT_NE(std::find(names.begin(), names.end(), "/hardware"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "/executor"), names.end());
+  // A good executor still loads into the manager and serves goals; the first one still runs them.
+  ASSERT_TRUE(loadExecutor("/second_executor",
+                           [](ros::NodeHandle& p)
+                           {
+                             p.setParam("tree", privateParam("good_tree"));
+                             p.setParam("plugins",
+                                        std::vector<std::string> { "adaptive_bt_test_plugins/CounterNodes" });
+                           }));
+  abt_test::RunTaskClient second("/second_executor/run_task", true);
+  EXPECT_TRUE(waitFor([&] { return second.isServerConnected(); }, 30.0));
+  abt_test::RunTaskClient first("/executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return first.isServerConnected(); }, 10.0));
+  abt_test::RunTaskGoal goal(first);
+  goal.send("", { "count=0", "expected=1" });
+  ASSERT_TRUE(goal.waitDone(60.0));
+  EXPECT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "executor_plugins_rostest");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::NodeHandle nh;
+  g_fatal = std::make_unique<FatalMessages>(nh);
+  // The manager's log publisher must be connected before the first bad start logs.
+  waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
+  ros::WallDuration(1.0).sleep();
+  const int status = RUN_ALL_TESTS();
+  g_fatal.reset();
+  return status;
+}

@@ -1,0 +1,110 @@
+// The executor in one manager with the simulated hardware: a real adaptive task (the needle
+// valve tightened by the two wrist strategies, approached by a setup of generic robot actions)
+// through RunTask, its feedback, its result, the status topics, the attempts in the experience
+// store, and no damage event in the simulator.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/UInt32.h>
+
+#include "../common/valve_grasp_configuration.h"
+#include "adaptive_bt/RuntimeEvent.h"
+#include "adaptive_bt/TaskStatus.h"
+#include "adaptive_bt/TreeState.h"
+#include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/sim/scene.h"
+#include "executor_test_helpers.h"
+
+namespace
+{
+using abt_test::waitFor;
+
+using abt_test::privateParam;
+}  // namespace
+
+TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
+{
+  ros::NodeHandle nh;
+  abt_test::LatestMessage<std_msgs::UInt32> damage(nh, "/hardware/damage_events");
+  abt_test::LatestMessage<adaptive_bt::RuntimeEvent> events(nh, "/executor/events");
+  abt_test::LatestMessage<adaptive_bt::TaskStatus> status(nh, "/executor/status");
+  abt_test::LatestMessage<adaptive_bt::TreeState> tree_state(nh, "/executor/tree_state");
+  abt_test::RunTaskClient client("/executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
+
+  // The grasp configuration, from the same scene the hardware simulates (until perception and
+  // planning approach the valve by themselves).
+  const adaptive_bt::sim::Simulator model(adaptive_bt::sim::loadScene(privateParam("scene")));
+  const std::string grasp_q = abt_test::valveGraspConfiguration(model, "needle_valve");
+  ASSERT_FALSE(grasp_q.empty());
+
+  abt_test::RunTaskGoal goal(client);
+  goal.send("", { "grasp_q=" + grasp_q });
+  ASSERT_TRUE(goal.waitDone(200.0)) << "no result within 200 s";
+  ASSERT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
+  const auto result = goal.result();
+  ASSERT_TRUE(result);
+  EXPECT_TRUE(result->success);
+  EXPECT_EQ(result->exit_reason, "");
+  EXPECT_EQ(result->tree, "Tighten");
+  ASSERT_EQ(result->tasks.size(), 1u);
+  EXPECT_EQ(result->tasks[0].task, "tighten");
+  EXPECT_TRUE(result->tasks[0].success);
+  EXPECT_GE(result->tasks[0].counted_attempts, 1);
+  EXPECT_GE(result->tasks[0].attempts, result->tasks[0].counted_attempts);
+  EXPECT_TRUE(result->plugin_errors.empty());
+
+  // Feedback named both strategies as they ran, with the selector's explanation.
+  EXPECT_TRUE(goal.sawStrategy("fast"));
+  EXPECT_TRUE(goal.sawStrategy("strong"));
+  bool explained = false;
+  for (const auto& f : goal.feedback())
+    for (const auto& t : f.tasks)
+      explained = explained || (!t.strategy.empty() && !t.explanation.empty());
+  EXPECT_TRUE(explained);
+
+  // No damage event in the whole run (the latched count, from the simulator itself).
+  ASSERT_TRUE(waitFor([&] { return damage.count() > 0; }, 5.0)) << "no /hardware/damage_events";
+  EXPECT_EQ(damage.last().data, 0u);
+
+  // The runtime events, the status with the headroom against the active limit, the tree state.
+  bool attempt_ended = false, task_ended = false;
+  for (const auto& e : events.history())
+  {
+    attempt_ended = attempt_ended || e.type == "attempt_ended";
+    task_ended = task_ended || (e.type == "task_ended" && e.success);
+    EXPECT_FALSE(e.json.empty());
+  }
+  EXPECT_TRUE(attempt_ended);
+  EXPECT_TRUE(task_ended);
+  bool headroom = false;
+  for (const auto& s : status.history())
+    for (const auto& h : s.headroom)
+      headroom = headroom || (h.joint == "joint6" && h.limit_nm > 0.0 && h.ratio >= 0.0);
+  EXPECT_TRUE(headroom) << status.count() << " status messages, none with joint6's headroom";
+  bool tree_paths = false;
+  for (const auto& t : tree_state.history())
+  {
+    ASSERT_EQ(t.paths.size(), t.statuses.size());
+    for (const auto& p : t.paths)
+      tree_paths = tree_paths || p.rfind("Tighten/", 0) == 0;
+  }
+  EXPECT_TRUE(tree_paths);
+
+  // Every attempt is in the store, read back from its rows.
+  adaptive_bt::SqliteExperienceStore::Options read_only;
+  read_only.read_only = true;
+  adaptive_bt::SqliteExperienceStore store(privateParam("experience"), read_only);
+  const auto counts = store.counts();
+  EXPECT_EQ(counts.trials, 1u);
+  EXPECT_EQ(counts.attempts, uint64_t(result->tasks[0].attempts));
+  EXPECT_GT(counts.samples, counts.attempts);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "executor_run_task_rostest");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,208 @@
+// run_task: sends a RunTask goal to the executor and prints its feedback as it arrives.
+//
+//   run_task TREE [key=value ...] [--cancel[=S]] [--action NAME] [--server-timeout S]
+//
+// TREE is a <BehaviorTree> ID of the executor's document ("" or "main": its main tree); the
+// key=value parameters go to the tree's root blackboard (known_state:TASK=VALUE gives a task a
+// known initial state). Ctrl-C cancels the goal and waits for its result: the executor stops
+// the strategy and runs the recovery first. --cancel cancels it S seconds (wall) after it was
+// accepted (default 0), to try the stop with recovery. Exit status: 0 the goal succeeded (with
+// --cancel: it was preempted after its recovery); 1 it failed, was rejected or preempted; 2 bad
+// arguments or no executor; 130 cancelled by Ctrl-C.
+
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "adaptive_bt/RunTaskAction.h"
+
+namespace
+{
+const char* const kUsage =
+    "usage: run_task TREE [key=value ...] [--cancel[=S]] [--action NAME] [--server-timeout S]\n"
+    "Sends a RunTask goal to the executor (default action /executor/run_task), prints the\n"
+    "feedback as it arrives, exits 0 on success. TREE \"\" or main: the document's main tree.\n"
+    "Ctrl-C cancels the goal and waits for the result (the recovery runs first).\n";
+
+volatile std::sig_atomic_t g_interrupts = 0;
+
+void onSigint(int)
+{
+  g_interrupts = g_interrupts + 1;
+}
+
+/// Prints what changed in a task's progress since the last feedback.
+class ProgressPrinter
+{
+public:
+  void print(const adaptive_bt::RunTaskFeedback& feedback)
+  {
+    for (const auto& t : feedback.tasks)
+    {
+      adaptive_bt::TaskProgress& last = last_[t.task];
+      if (t.started && !last.started)
+        std::printf("[%s] started\n", t.task.c_str());
+      if (t.attempt != last.attempt || t.strategy != last.strategy)
+      {
+        if (!t.strategy.empty())
+          std::printf("[%s] attempt %d: %s (counted so far %d) — %s\n", t.task.c_str(), t.attempt, t.strategy.c_str(),
+                      t.counted_attempts, t.explanation.c_str());
+      }
+      if (!t.end_reason.empty() && (t.end_reason != last.end_reason || t.ended_by != last.ended_by))
+        std::printf("[%s] attempt %d ended%s%s: %s\n", t.task.c_str(), t.attempt, t.ended_by.empty() ? "" : " by ",
+                    t.ended_by.c_str(), t.end_reason.c_str());
+      if (t.strategy.empty() && !t.explanation.empty() && t.explanation != last.explanation)
+        std::printf("[%s] no strategy: %s\n", t.task.c_str(), t.explanation.c_str());
+      if (last.running && !t.running && t.started)
+        std::printf("[%s] ended after %d counted attempt(s)\n", t.task.c_str(), t.counted_attempts);
+      last = t;
+    }
+    std::fflush(stdout);
+  }
+
+private:
+  std::map<std::string, adaptive_bt::TaskProgress> last_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "run_task", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
+  std::string action = "/executor/run_task";
+  double server_timeout_s = 30.0;
+  double cancel_after_s = -1.0;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    try
+    {
+      if (a == "-h" || a == "--help")
+      {
+        std::printf("%s", kUsage);
+        return 0;
+      }
+      if (a == "--cancel")
+        cancel_after_s = 0.0;
+      else if (a.rfind("--cancel=", 0) == 0)
+      {
+        cancel_after_s = std::stod(a.substr(9));
+        if (!(cancel_after_s >= 0.0))
+          throw std::invalid_argument("negative");
+      }
+      else if (a == "--action" && i + 1 < argc)
+        action = argv[++i];
+      else if (a == "--server-timeout" && i + 1 < argc)
+        server_timeout_s = std::stod(argv[++i]);
+      else if (a.rfind("--", 0) == 0)
+      {
+        std::fprintf(stderr, "run_task: unknown option '%s'\n%s", a.c_str(), kUsage);
+        return 2;
+      }
+      else
+        positional.push_back(a);
+    }
+    catch (const std::exception&)
+    {
+      std::fprintf(stderr, "run_task: %s needs a number of seconds\n", a.c_str());
+      return 2;
+    }
+  }
+  if (positional.empty())
+  {
+    std::fprintf(stderr, "run_task: name the tree to run\n%s", kUsage);
+    return 2;
+  }
+  adaptive_bt::RunTaskGoal goal;
+  goal.tree = positional[0] == "main" ? std::string() : positional[0];
+  goal.params.assign(positional.begin() + 1, positional.end());
+  for (const auto& p : goal.params)
+    if (p.find('=') == std::string::npos)
+    {
+      std::fprintf(stderr, "run_task: '%s' is not key=value\n%s", p.c_str(), kUsage);
+      return 2;
+    }
+  std::signal(SIGINT, onSigint);
+
+  actionlib::SimpleActionClient<adaptive_bt::RunTaskAction> client(action, true);
+  const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(server_timeout_s);
+  while (!client.isServerConnected() && ros::WallTime::now() < wait_until && !g_interrupts && ros::ok())
+    ros::WallDuration(0.05).sleep();
+  if (!client.isServerConnected())
+  {
+    std::fprintf(stderr, "run_task: no executor serves %s (waited %.0f s; ROS_MASTER_URI=%s)\n", action.c_str(),
+                 server_timeout_s, ros::master::getURI().c_str());
+    return 2;
+  }
+
+  ProgressPrinter printer;
+  std::printf("run_task: goal: tree %s%s\n", goal.tree.empty() ? "(main)" : goal.tree.c_str(),
+              goal.params.empty() ? "" : (", " + std::to_string(goal.params.size()) + " parameter(s)").c_str());
+  std::fflush(stdout);
+  ros::WallTime active_at;
+  bool active = false;
+  client.sendGoal(
+      goal, actionlib::SimpleActionClient<adaptive_bt::RunTaskAction>::SimpleDoneCallback(),
+      [&]
+      {
+        active = true;
+        active_at = ros::WallTime::now();
+      },
+      [&](const adaptive_bt::RunTaskFeedbackConstPtr& feedback) { printer.print(*feedback); });
+
+  bool cancelled = false;
+  while (ros::ok())
+  {
+    const actionlib::SimpleClientGoalState state = client.getState();
+    if (state.isDone())
+      break;
+    const bool timed_cancel =
+        cancel_after_s >= 0.0 && active && (ros::WallTime::now() - active_at).toSec() >= cancel_after_s;
+    if (!cancelled && (g_interrupts > 0 || timed_cancel))
+    {
+      std::printf(
+          "run_task: cancelling; the executor stops the strategy and runs the recovery "
+          "(Ctrl-C again to leave without waiting)\n");
+      std::fflush(stdout);
+      client.cancelGoal();
+      cancelled = true;
+    }
+    if (g_interrupts > 1)
+    {
+      std::fprintf(stderr, "run_task: left without waiting for the result\n");
+      return 130;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+  const actionlib::SimpleClientGoalState state = client.getState();
+  const adaptive_bt::RunTaskResultConstPtr result = client.getResult();
+  if (result)
+  {
+    for (const auto& t : result->tasks)
+      std::printf("[%s] %s, %d counted attempt(s) of %d%s%s\n", t.task.c_str(),
+                  t.success ? "succeeded" : (t.stopped ? "stopped" : "failed"), t.counted_attempts, t.attempts,
+                  t.exit_reason.empty() ? "" : ": ", t.exit_reason.c_str());
+    for (const auto& e : result->plugin_errors)
+      std::printf("plugin error: %s\n", e.c_str());
+  }
+  const std::string reason = result && !result->exit_reason.empty() ? result->exit_reason : state.getText();
+  if (state == actionlib::SimpleClientGoalState::SUCCEEDED)
+  {
+    std::printf("SUCCESS\n");
+    return 0;
+  }
+  std::printf("%s%s%s\n", state == actionlib::SimpleClientGoalState::PREEMPTED ? "PREEMPTED" : "FAILURE",
+              state == actionlib::SimpleClientGoalState::REJECTED ? " (rejected)" : "",
+              reason.empty() ? "" : (": " + reason).c_str());
+  if (state == actionlib::SimpleClientGoalState::PREEMPTED && g_interrupts > 0)
+    return 130;
+  if (state == actionlib::SimpleClientGoalState::PREEMPTED && cancel_after_s >= 0.0)
+    return 0;
+  return 1;
+}
