@@ -32,7 +32,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
     sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen tf2_msgs message_generation)
   add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg
-    TaskProgress.msg TaskOutcome.msg JointHeadroom.msg TaskStatus.msg TreeState.msg RuntimeEvent.msg)
+    TaskProgress.msg TaskOutcome.msg EffortHeadroom.msg TaskStatus.msg TreeState.msg RuntimeEvent.msg)
   add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action RunTask.action)
   generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
   # What an integrator's package links: the engine, the experience store and the adaptive
@@ -263,6 +263,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   add_library(adaptive_bt_executor_ros
     nodelets/executor/executor_host.cpp
     nodelets/executor/executor_parameters.cpp
+    nodelets/executor/runtime_event_publisher.cpp
     nodelets/executor/resources/ros_arm_motion.cpp
     nodelets/executor/resources/ros_base_motion.cpp
     nodelets/executor/resources/ros_clock.cpp

@@ -5,4 +5,4 @@ string goal_id               # the RunTask goal's actionlib id
 string tree
 adaptive_bt/TaskProgress progress   # task, attempt, strategy, the selector's explanation, the
                                     # condition that ended the last attempt (ended_by)
-adaptive_bt/JointHeadroom[] headroom  # per limited joint of the running strategy; empty when none runs
+adaptive_bt/EffortHeadroom[] headroom  # per limited joint of the running strategy; empty when none runs

@@ -7,8 +7,7 @@
 #include <pluginlib/class_loader.hpp>
 #include <stdexcept>
 
-#include "adaptive_bt/JointHeadroom.h"
-#include "adaptive_bt/RuntimeEvent.h"
+#include "adaptive_bt/EffortHeadroom.h"
 #include "adaptive_bt/TaskStatus.h"
 #include "adaptive_bt/TreeState.h"
 #include "adaptive_bt/condition.h"
@@ -38,7 +37,7 @@ std::string joined(const std::vector<std::string>& names)
   return out.empty() ? std::string("(none)") : out;
 }
 
-adaptive_bt::TaskProgress toMessage(const TaskProgress& p)
+adaptive_bt::TaskProgress toMessage(const AdaptiveTaskProgress& p)
 {
   adaptive_bt::TaskProgress m;
   m.task = p.task;
@@ -121,7 +120,8 @@ void ExecutorHost::createResources()
   // The arm's joints and position limits are the Z1's (its URDF numbers, sim::ArmModel::z1()),
   // which the simulated and the real arm share.
   std::vector<RosArmMotion::Joint> joints;
-  for (const auto& j : sim::ArmModel::z1().joints())
+  const sim::ArmModel z1 = sim::ArmModel::z1();
+  for (const auto& j : z1.joints())
     joints.push_back({ j.name, j.lower_rad, j.upper_rad });
   arm_ = std::make_shared<RosArmMotion>(nh_, params_.arm_action, std::move(joints), joint_states_);
   gripper_ = std::make_shared<RosGripperControl>(nh_, params_.gripper_action, params_.gripper_joint, joint_states_);
@@ -229,7 +229,7 @@ void ExecutorHost::advertise()
   heartbeat_pub_ = nh_.advertise<std_msgs::Empty>(params_.heartbeat_topic, 1);
   status_pub_ = pnh_.advertise<adaptive_bt::TaskStatus>("status", 20);
   tree_state_pub_ = pnh_.advertise<adaptive_bt::TreeState>("tree_state", 20, true);
-  events_pub_ = pnh_.advertise<adaptive_bt::RuntimeEvent>("events", 100);
+  events_.advertise(pnh_, "events", 100);
   // A small queue: when ticks fall behind, the newest reading is what counts.
   joint_state_sub_ = nh_.subscribe(params_.joint_states_topic, 2, &ExecutorHost::jointStateCb, this,
                                    ros::TransportHints().tcpNoDelay());
@@ -264,7 +264,12 @@ void ExecutorHost::advertise()
 
 void ExecutorHost::readinessCb()
 {
+  // The action clients wait for a valid ROS time when they are created: only now, from a steady
+  // timer, once /clock has come (see RosArmMotion).
   std::vector<std::string> missing;
+  const bool clients = arm_->connect() & gripper_->connect() & base_->connect();
+  if (!clients)
+    missing.push_back("a valid ROS time (/clock, with /use_sim_time)");
   if (!arm_->isServerConnected())
     missing.push_back(arm_->actionName());
   if (!gripper_->isServerConnected())
@@ -380,7 +385,7 @@ void ExecutorHost::publishChanges()
       if (it != goals_.end())
       {
         adaptive_bt::RunTaskFeedback feedback;
-        for (const TaskProgress& p : executor_->progress())
+        for (const AdaptiveTaskProgress& p : executor_->progress())
           feedback.tasks.push_back(toMessage(p));
         it->second.publishFeedback(feedback);
       }
@@ -407,7 +412,7 @@ void ExecutorHost::publishStatus()
 {
   const std::optional<uint64_t> active = executor_->activeGoal();
   const std::string goal_id = active ? goalIdOf(*active) : std::string();
-  for (const TaskProgress& p : executor_->progress())
+  for (const AdaptiveTaskProgress& p : executor_->progress())
   {
     adaptive_bt::TaskStatusPtr msg(new adaptive_bt::TaskStatus);
     msg->stamp = ros::Time::now();
@@ -416,7 +421,7 @@ void ExecutorHost::publishStatus()
     msg->progress = toMessage(p);
     for (const JointHeadroom& h : runtime_->headroom(p.task))
     {
-      adaptive_bt::JointHeadroom j;
+      adaptive_bt::EffortHeadroom j;
       j.joint = h.joint;
       j.effort_nm = h.effort_nm;
       j.limit_nm = h.limit_nm;
@@ -430,38 +435,37 @@ void ExecutorHost::publishStatus()
 
 void ExecutorHost::publishEvent(const RuntimeEvent& e)
 {
-  adaptive_bt::RuntimeEventPtr msg(new adaptive_bt::RuntimeEvent);
-  msg->stamp = ros::Time::now();
+  RuntimeEventPublisher::Fields f;
   if (const std::optional<uint64_t> active = executor_ ? executor_->activeGoal() : std::nullopt)
-    msg->goal_id = goalIdOf(*active);
-  msg->type = toStr(e.type);
-  msg->task = e.task;
-  msg->time_s = e.time_s;
-  msg->attempt = e.attempt_index;
-  msg->counted_attempts = e.counted_attempts;
-  msg->plugin = e.plugin;
-  msg->success = e.success;
-  msg->reason = e.reason;
+    f.goal_id = goalIdOf(*active);
+  f.type = toStr(e.type);
+  f.task = e.task;
+  f.time_s = e.time_s;
+  f.attempt = e.attempt_index;
+  f.counted_attempts = e.counted_attempts;
+  f.plugin = e.plugin;
+  f.success = e.success;
+  f.reason = e.reason;
   switch (e.type)
   {
     case RuntimeEvent::Type::STRATEGY_SELECTED:
     case RuntimeEvent::Type::SELECTION_FAILED:
-      msg->strategy = e.selection.strategy;
-      msg->parameter = e.selection.parameter;
-      msg->reason = e.selection.reason;
+      f.strategy = e.selection.strategy;
+      f.parameter = e.selection.parameter;
+      f.reason = e.selection.reason;
       break;
     case RuntimeEvent::Type::ATTEMPT_ENDED:
-      msg->strategy = e.attempt.record.strategy;
-      msg->parameter = e.attempt.record.parameter;
-      msg->outcome = toStr(e.attempt.record.outcome);
-      msg->ended_by = e.attempt.record.ended_by;
-      msg->reason = e.attempt.record.reason;
+      f.strategy = e.attempt.record.strategy;
+      f.parameter = e.attempt.record.parameter;
+      f.outcome = toStr(e.attempt.record.outcome);
+      f.ended_by = e.attempt.record.ended_by;
+      f.reason = e.attempt.record.reason;
       break;
     default:
       break;
   }
-  msg->json = e.toJson();
-  events_pub_.publish(msg);
+  f.json = e.toJson();
+  events_.publish(f);
 }
 
 void ExecutorHost::sendResult(const GoalResult& r)
@@ -473,7 +477,7 @@ void ExecutorHost::sendResult(const GoalResult& r)
   result.success = r.success;
   result.exit_reason = r.exit_reason;
   result.tree = r.tree_id;
-  for (const TaskOutcome& t : r.tasks)
+  for (const AdaptiveTaskOutcome& t : r.tasks)
   {
     adaptive_bt::TaskOutcome o;
     o.task = t.task;

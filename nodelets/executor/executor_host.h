@@ -17,6 +17,7 @@
 #include "adaptive_bt/plugin_loader.h"
 #include "adaptive_bt/resource_provider.h"
 #include "executor_parameters.h"
+#include "runtime_event_publisher.h"
 
 namespace pluginlib
 {
@@ -111,7 +112,8 @@ private:
   std::chrono::steady_clock::time_point last_tick_;
   ros::SteadyTime last_not_ready_log_;
 
-  ros::Publisher heartbeat_pub_, status_pub_, tree_state_pub_, events_pub_;
+  ros::Publisher heartbeat_pub_, status_pub_, tree_state_pub_;
+  RuntimeEventPublisher events_;
   ros::Subscriber joint_state_sub_, fault_sub_;
   ros::SteadyTimer tick_timer_, heartbeat_timer_, status_timer_, readiness_timer_;
 };

@@ -7,7 +7,12 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
+#include <algorithm>
+#include <chrono>
 #include <functional>
+#include <future>
+#include <optional>
+#include <thread>
 
 #include "executor_test_helpers.h"
 
@@ -76,8 +81,53 @@ struct BadCase
 
 }  // namespace
 
+/// The manager's loaded nodelets, or nullopt when it does not answer within `wall_s`.
+std::optional<std::vector<std::string>> listNodelets(double wall_s)
+{
+  // A detached thread: when the manager's service thread is blocked the call never returns, and
+  // a std::async future would wait for it in its destructor.
+  auto answer = std::make_shared<std::promise<std::vector<std::string>>>();
+  std::future<std::vector<std::string>> future = answer->get_future();
+  std::thread(
+      [answer]
+      {
+        nodelet::NodeletList list;
+        if (ros::service::call("/manager/list", list))
+          answer->set_value(list.response.nodelets);
+      })
+      .detach();
+  if (future.wait_for(std::chrono::duration<double>(wall_s)) != std::future_status::ready)
+    return std::nullopt;
+  return future.get();
+}
+
+TEST(ExecutorPlugins, TheExecutorLoadsBeforeTheHardwareStartsTheClock)
+{
+  // Under /use_sim_time nothing publishes /clock yet. The executor's start must not wait for
+  // it: the manager loads nodelets one at a time, so a wait would keep the hardware out.
+  ASSERT_TRUE(waitFor([] { return ros::service::exists("/manager/list", false); }, 30.0));
+  std::optional<std::vector<std::string>> loaded;
+  ASSERT_TRUE(waitFor(
+      [&]
+      {
+        loaded = listNodelets(5.0);
+        return !loaded || std::find(loaded->begin(), loaded->end(), "/executor") != loaded->end();
+      },
+      30.0));
+  ASSERT_TRUE(loaded) << "the manager does not answer: its loading thread is blocked by the executor";
+  nodelet::NodeletLoad load;
+  load.request.name = "/hardware";
+  load.request.type = "adaptive_bt/HardwareNodelet";
+  ASSERT_TRUE(ros::service::call("/manager/load_nodelet", load) && load.response.success);
+  abt_test::RunTaskClient client("/executor/run_task", true);
+  EXPECT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0))
+      << "the executor did not become ready once the hardware ran";
+}
+
 TEST(ExecutorPlugins, AnIntegratorsStrategyRunsUnderTheExecutorByLookupName)
 {
+  // (An action client waits for /clock in its constructor.)
+  ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
   abt_test::RunTaskClient client("/executor/run_task", true);
   ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
   abt_test::RunTaskGoal goal(client);
@@ -94,6 +144,7 @@ TEST(ExecutorPlugins, AnIntegratorsStrategyRunsUnderTheExecutorByLookupName)
 
 TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
 {
+  ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
   const std::string good_tree = privateParam("good_tree");
   const std::vector<std::string> good_plugins = { "adaptive_bt_test_plugins/CounterNodes" };
   const std::vector<BadCase> cases = {
@@ -156,6 +207,7 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
 
 TEST(ExecutorPlugins, TheManagerAndTheOtherNodeletsStayUp)
 {
+  ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
   ros::NodeHandle nh;
   abt_test::LatestMessage<sensor_msgs::JointState> joints(nh, "/joint_states");
   ASSERT_TRUE(waitFor([&] { return joints.count() > 10; }, 10.0)) << "the hardware nodelet stopped publishing";

@@ -6,6 +6,8 @@
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
 
+#include <iostream>
+
 #include "../common/valve_grasp_configuration.h"
 #include "adaptive_bt/RuntimeEvent.h"
 #include "adaptive_bt/TaskStatus.h"
@@ -40,6 +42,9 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   abt_test::RunTaskGoal goal(client);
   goal.send("", { "grasp_q=" + grasp_q });
   ASSERT_TRUE(goal.waitDone(200.0)) << "no result within 200 s";
+  if (goal.state() != actionlib::SimpleClientGoalState::SUCCEEDED)
+    for (const auto& e : events.history())
+      std::cerr << e.json << "\n";  // what the runtime did, for the failure's reader
   ASSERT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
   const auto result = goal.result();
   ASSERT_TRUE(result);

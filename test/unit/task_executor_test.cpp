@@ -247,7 +247,7 @@ TEST(TaskExecutor, FeedbackAndResultComeFromTheRuntimeEvents)
   const uint64_t revision = k.executor->progressRevision();
   k.tick();
   EXPECT_GT(k.executor->progressRevision(), revision);
-  const TaskProgress p = k.executor->progress()[0];
+  const AdaptiveTaskProgress p = k.executor->progress()[0];
   EXPECT_TRUE(p.started);
   EXPECT_TRUE(p.running);
   EXPECT_EQ(p.attempt, 1);

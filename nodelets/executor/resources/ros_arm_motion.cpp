@@ -8,13 +8,18 @@ namespace adaptive_bt::nodelets
 {
 RosArmMotion::RosArmMotion(ros::NodeHandle& nh, const std::string& action, std::vector<Joint> joints,
                            std::shared_ptr<const RosJointStateSource> joint_states)
-    : client_(nh, action, false),  // no spin thread: callbacks on the executor's queue
-      action_(nh.resolveName(action)),
-      joints_(std::move(joints)),
-      joint_states_(std::move(joint_states))
+    : nh_(nh), action_(nh.resolveName(action)), joints_(std::move(joints)), joint_states_(std::move(joint_states))
 {
   for (const auto& j : joints_)
     names_.push_back(j.name);
+}
+
+bool RosArmMotion::connect()
+{
+  // No spin thread: the callbacks come on the executor's queue.
+  if (!client_ && ros::Time::isValid())
+    client_ = std::make_unique<actionlib::SimpleActionClient<Action>>(nh_, action_, false);
+  return client_ != nullptr;
 }
 
 std::vector<double> RosArmMotion::currentPositions() const
@@ -70,7 +75,7 @@ std::string RosArmMotion::start(const std::vector<std::vector<double>>& position
                std::to_string(joints_[j].upper_rad) + "] rad";
     }
   }
-  if (!client_.isServerConnected())
+  if (!isServerConnected())
     return "the arm action " + action_ + " is not connected (is the hardware nodelet running?)";
   adaptive_bt::ExecuteJointTrajectoryGoal goal;
   goal.joint_names = names_;
@@ -83,7 +88,7 @@ std::string RosArmMotion::start(const std::vector<std::vector<double>>& position
   }
   status_ = MotionStatus();
   status_.state = MotionStatus::State::RUNNING;
-  client_.sendGoal(
+  client_->sendGoal(
       goal, [this](const actionlib::SimpleClientGoalState& s, const auto& r) { doneCb(s, r); },
       actionlib::SimpleActionClient<Action>::SimpleActiveCallback(),
       [this](const auto& feedback) { feedbackCb(feedback); });
@@ -119,7 +124,7 @@ void RosArmMotion::cancel()
 {
   if (status_.state != MotionStatus::State::RUNNING)
     return;
-  client_.cancelGoal();
+  client_->cancelGoal();
   status_.state = MotionStatus::State::CANCELED;
 }
 

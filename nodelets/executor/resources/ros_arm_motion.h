@@ -25,6 +25,9 @@ namespace adaptive_bt::nodelets
 /// - cancel() cancels the goal and is CANCELED at once, as the simulator's executor is; the
 ///   hardware stops the arm when the cancel arrives (within the manager, microseconds).
 /// currentPositions() reads the latest joint state (throws before the first one).
+/// The action client is created by connect(), not by the constructor: actionlib's client waits
+/// in its constructor for a valid ROS time, and under /use_sim_time that would block a nodelet
+/// manager's loading thread before the hardware nodelet that publishes /clock is loaded.
 /// Threading: tick thread; the client's callbacks are served by the same callback queue.
 class RosArmMotion : public ArmMotion
 {
@@ -46,7 +49,9 @@ public:
   MotionStatus status() const override { return status_; }
   void cancel() override;
 
-  bool isServerConnected() const { return client_.isServerConnected(); }
+  /// Creates the action client once ROS time is valid; true when it exists.
+  bool connect();
+  bool isServerConnected() const { return client_ && client_->isServerConnected(); }
   /// The action's resolved name, for messages.
   const std::string& actionName() const { return action_; }
 
@@ -56,7 +61,8 @@ private:
               const adaptive_bt::ExecuteJointTrajectoryResultConstPtr& result);
   void feedbackCb(const adaptive_bt::ExecuteJointTrajectoryFeedbackConstPtr& feedback);
 
-  actionlib::SimpleActionClient<Action> client_;
+  ros::NodeHandle nh_;
+  std::unique_ptr<actionlib::SimpleActionClient<Action>> client_;
   std::string action_;
   std::vector<std::string> names_;
   std::vector<Joint> joints_;

@@ -4,9 +4,15 @@
 
 namespace adaptive_bt::nodelets
 {
-RosBaseMotion::RosBaseMotion(ros::NodeHandle& nh, const std::string& action)
-    : client_(nh, action, false), action_(nh.resolveName(action))
+RosBaseMotion::RosBaseMotion(ros::NodeHandle& nh, const std::string& action) : nh_(nh), action_(nh.resolveName(action))
 {
+}
+
+bool RosBaseMotion::connect()
+{
+  if (!client_ && ros::Time::isValid())
+    client_ = std::make_unique<actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction>>(nh_, action_, false);
+  return client_ != nullptr;
 }
 
 std::string RosBaseMotion::start(double x_m, double y_m, double yaw_rad)
@@ -14,7 +20,7 @@ std::string RosBaseMotion::start(double x_m, double y_m, double yaw_rad)
   if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(yaw_rad))
     return "the base goal is not a finite pose (x " + std::to_string(x_m) + ", y " + std::to_string(y_m) + ", yaw " +
            std::to_string(yaw_rad) + ")";
-  if (!client_.isServerConnected())
+  if (!isServerConnected())
     return "the base action " + action_ + " is not connected (is the hardware nodelet running?)";
   adaptive_bt::NavigateBaseGoal goal;
   goal.x = x_m;
@@ -22,7 +28,7 @@ std::string RosBaseMotion::start(double x_m, double y_m, double yaw_rad)
   goal.yaw = yaw_rad;
   status_ = MotionStatus();
   status_.state = MotionStatus::State::RUNNING;
-  client_.sendGoal(
+  client_->sendGoal(
       goal,
       [this](const actionlib::SimpleClientGoalState& state, const adaptive_bt::NavigateBaseResultConstPtr& result)
       {
@@ -51,7 +57,7 @@ void RosBaseMotion::cancel()
 {
   if (status_.state != MotionStatus::State::RUNNING)
     return;
-  client_.cancelGoal();
+  client_->cancelGoal();
   status_.state = MotionStatus::State::CANCELED;
 }
 

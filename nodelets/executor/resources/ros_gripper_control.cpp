@@ -2,24 +2,34 @@
 
 #include <ros/console.h>
 
+#include <cmath>
 #include <limits>
 
 namespace adaptive_bt::nodelets
 {
 RosGripperControl::RosGripperControl(ros::NodeHandle& nh, const std::string& action, std::string gripper_joint,
-                                     std::shared_ptr<const RosJointStateSource> joint_states)
-    : client_(nh, action, false),
+                                     std::shared_ptr<const RosJointStateSource> joint_states, double deadband_rad)
+    : nh_(nh),
       action_(nh.resolveName(action)),
       joint_(std::move(gripper_joint)),
-      joint_states_(std::move(joint_states))
+      joint_states_(std::move(joint_states)),
+      deadband_rad_(deadband_rad),
+      held_rad_(std::numeric_limits<double>::quiet_NaN())
 {
+}
+
+bool RosGripperControl::connect()
+{
+  if (!client_ && ros::Time::isValid())
+    client_ = std::make_unique<actionlib::SimpleActionClient<adaptive_bt::GripperCommandAction>>(nh_, action_, false);
+  return client_ != nullptr;
 }
 
 void RosGripperControl::command(bool close, double max_effort_nm)
 {
   if (!close)
     grasping_ = false;
-  if (!client_.isServerConnected())
+  if (!isServerConnected())
   {
     ROS_ERROR("GripperControl: the gripper action %s is not connected; the %s command is dropped", action_.c_str(),
               close ? "close" : "open");
@@ -28,7 +38,7 @@ void RosGripperControl::command(bool close, double max_effort_nm)
   adaptive_bt::GripperCommandGoal goal;
   goal.close = close;
   goal.max_effort = max_effort_nm;
-  client_.sendGoal(
+  client_->sendGoal(
       goal,
       [this](const actionlib::SimpleClientGoalState& state, const adaptive_bt::GripperCommandResultConstPtr& result)
       {
@@ -47,8 +57,11 @@ double RosGripperControl::position() const
       ++joint_index_;
   }
   if (joint_index_ >= r.names.size() || joint_index_ >= r.position_rad.size())
-    return std::numeric_limits<double>::quiet_NaN();
-  return r.position_rad[joint_index_];
+    return held_rad_;
+  const double reading = r.position_rad[joint_index_];
+  if (std::isnan(held_rad_) || std::fabs(reading - held_rad_) > deadband_rad_)
+    held_rad_ = reading;
+  return held_rad_;
 }
 
 }  // namespace adaptive_bt::nodelets

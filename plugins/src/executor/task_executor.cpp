@@ -236,7 +236,7 @@ std::string TaskExecutor::activate(Goal& goal)
         if (const std::string* task = findRemap(node.config().input_ports, "task"))
           if (!progressOf(*task))
           {
-            TaskProgress p;
+            AdaptiveTaskProgress p;
             p.task = *task;
             progress_.push_back(p);
           }
@@ -441,7 +441,7 @@ void TaskExecutor::finish(GoalState state, const std::string& reason)
     const TaskReport* report = runtime_->report(task);
     if (!report)
       continue;
-    TaskOutcome o;
+    AdaptiveTaskOutcome o;
     o.task = task;
     o.success = report->success;
     o.stopped = report->stopped;
@@ -499,7 +499,7 @@ std::string TaskExecutor::activeTreeId() const
 
 //--------------------------------------------------------------------- feedback and state
 
-TaskProgress* TaskExecutor::progressOf(const std::string& task)
+AdaptiveTaskProgress* TaskExecutor::progressOf(const std::string& task)
 {
   for (auto& p : progress_)
     if (p.task == task)
@@ -516,11 +516,11 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
       active_->started_tasks.push_back(e.task);
     if (e.type == RuntimeEvent::Type::PLUGIN_ERROR)
       active_->plugin_errors.push_back(e.plugin + ": " + e.reason);
-    TaskProgress* p = progressOf(e.task);
+    AdaptiveTaskProgress* p = progressOf(e.task);
     if (!p)
     {
       // A task the tree reaches in a way the scan did not see (a SubTree built lazily).
-      TaskProgress fresh;
+      AdaptiveTaskProgress fresh;
       fresh.task = e.task;
       progress_.push_back(fresh);
       p = &progress_.back();
@@ -528,7 +528,7 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
     switch (e.type)
     {
       case RuntimeEvent::Type::TASK_STARTED:
-        *p = TaskProgress();
+        *p = AdaptiveTaskProgress();
         p->task = e.task;
         p->started = true;
         p->running = true;

@@ -31,6 +31,10 @@ namespace adaptive_bt
 /// used on the tick thread, which serves the callbacks of `node_handle`: create subscribers,
 /// timers and action clients on it (for actionlib, without a spin thread), so their callbacks
 /// never run during a tick and need no locking. A resource's methods must then not block.
+/// Do not create actionlib clients in provide(): their constructor waits for a valid ROS time,
+/// and under /use_sim_time, in a nodelet manager, that blocks the manager's loading thread
+/// before the hardware nodelet that publishes /clock is loaded (a deadlock). Create them later,
+/// e.g. from a ros::SteadyTimer once ros::Time::isValid(), as the executor's own clients do.
 class ResourceProvider
 {
 public:

@@ -28,7 +28,7 @@ enum class GoalState
 const char* toStr(GoalState state);
 
 /// What the feedback says about one adaptive task of the running tree.
-struct TaskProgress
+struct AdaptiveTaskProgress
 {
   std::string task;
   bool started = false;  ///< a trial of it began during this goal
@@ -43,7 +43,7 @@ struct TaskProgress
 };
 
 /// One adaptive task in a goal's result.
-struct TaskOutcome
+struct AdaptiveTaskOutcome
 {
   std::string task;
   bool success = false;
@@ -63,7 +63,7 @@ struct GoalResult
   /// "" on success; else why: the failed tasks' exit reasons, the exception, the cancel.
   std::string exit_reason;
   /// Each adaptive task of the tree that started during the goal, in the order they started.
-  std::vector<TaskOutcome> tasks;
+  std::vector<AdaptiveTaskOutcome> tasks;
   /// Every plugin error of the goal ("strategy 'a' (pkg/Type): what it threw"), in order.
   std::vector<std::string> plugin_errors;
 };
@@ -161,7 +161,7 @@ public:
 
   /// Per adaptive task of the running goal's tree, in tree order. Incremented revision on
   /// every change, so a wrapper publishes feedback only when something changed.
-  const std::vector<TaskProgress>& progress() const { return progress_; }
+  const std::vector<AdaptiveTaskProgress>& progress() const { return progress_; }
   uint64_t progressRevision() const { return progress_revision_; }
 
   /// The running tree's node statuses by path after the last tick (TreeStateObserver), and a
@@ -192,7 +192,7 @@ private:
   std::string activate(Goal& goal);
   void activatePending();
   void onEvent(const RuntimeEvent& event);
-  TaskProgress* progressOf(const std::string& task);
+  AdaptiveTaskProgress* progressOf(const std::string& task);
   void finish(GoalState state, const std::string& reason);
   void failClosed(const std::string& what);
   void takeTreeState();
@@ -212,7 +212,7 @@ private:
   std::unique_ptr<Goal> pending_;
   std::vector<GoalResult> ended_;
 
-  std::vector<TaskProgress> progress_;
+  std::vector<AdaptiveTaskProgress> progress_;
   uint64_t progress_revision_ = 0;
   std::vector<TreeStateObserver::NodeState> tree_state_;
   uint64_t tree_state_revision_ = 0;
