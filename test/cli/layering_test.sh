@@ -26,7 +26,10 @@ forbid "the simulator is ROS-free and knows nothing of the plugin API" "$ROS|ada
 forbid "the simulator itself has no OpenCV or apriltag (the camera library beside it does)" "$HEAVY" sim/include sim/src
 forbid "the plugin API includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/include
 forbid "the runtime includes no shipped plugin, simulator or ROS" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception)/" plugins/src/runtime
-forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves conditions strategies
+forbid "plugin classes are ROS-free and stand on the API alone" "$ROS|adaptive_bt/(sim|lockstep)/|adaptive_bt/shipped_plugins\.h|\.\./" plugins/selectors plugins/estimators plugins/test_leaves plugins/robot_actions conditions strategies
+forbid "the robot actions use the robot interfaces, not the runtime" "adaptive_bt/(runtime|executor)/|adaptive_bt/adaptive_runtime\.h" plugins/robot_actions
+forbid "the executor core is ROS-free and names no shipped plugin, simulator or lockstep resource" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|perception|planning|robot_actions)/" plugins/src/executor
+forbid "the ROS executor uses the runtime's public API, no shipped plugin" "$SHIPPED|adaptive_bt/robot_actions/|adaptive_bt/runtime/|task_run\.h|plugin_instances\.h|adaptive_bt/lockstep/" nodelets/executor
 forbid "the lockstep host names no shipped plugin and no ROS" "$ROS|$SHIPPED" sim/lockstep
 forbid "the planning library is ROS-free and stands on the API and the simulator's models" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime)/|adaptive_bt/(adaptive_runtime|strategy|condition|plugin_base|plugin_catalog|robot_resources)\.h" planning
 forbid "OMPL and FCL are private to the planning library" "ompl/|fcl/" core sim plugins conditions strategies nodelets tools planning/include sim/lockstep
@@ -54,6 +57,15 @@ only_api_header() {
   fi
 }
 only_api_header "perception and the camera use only the API's perception types" perception sim/camera
+
+# The message adaptive_bt/RuntimeEvent and the runtime's struct adaptive_bt::RuntimeEvent share
+# a name: a file that includes the message includes none of the headers that declare the struct.
+event_clash=$(cd "$SRC" && grep -rlE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]adaptive_bt/RuntimeEvent\.h" --include='*.h' --include='*.cpp' nodelets tools test 2>/dev/null |
+  xargs -r grep -lE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"](adaptive_bt/(runtime_event|adaptive_runtime|executor/task_executor|lockstep/lockstep_host)\.h|executor_host\.h)")
+if [ -n "$event_clash" ]; then
+  echo "FAIL a file that includes the RuntimeEvent message includes the runtime's headers too:"; echo "$event_clash"
+  failures=$((failures+1))
+fi
 
 # OpenCV and apriltag stay inside .cpp files (compile time, and no user inherits them).
 heavy_in_headers=$(cd "$SRC" && grep -rlnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($HEAVY)" --include='*.h' core plugins conditions strategies sim perception nodelets tools 2>/dev/null)

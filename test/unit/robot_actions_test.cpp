@@ -194,3 +194,55 @@ TEST(RobotActions, TheSetupTreeTightensTheValveUnderTheTaskExecutor)
   EXPECT_TRUE(h.host.simulator().valve("needle_valve").isTight());
   EXPECT_EQ(options.store->counts().attempts, uint64_t(ended[0].tasks[0].attempts));
 }
+
+namespace
+{
+/// An integrator's library as it was written before node libraries got resources.
+class FactoryOnlyLibrary : public NodeLibrary
+{
+protected:
+  void onRegisterNodes(NodeFactory& factory) override
+  {
+    factory.registerSimpleAction("old.Act", [](TreeNode&) { return NodeStatus::SUCCESS; });
+  }
+};
+
+class HooklessLibrary : public NodeLibrary
+{
+};
+}  // namespace
+
+TEST(NodeLibraryResources, ALibraryWithTheOldHookStillRegistersWhenGivenResources)
+{
+  NodeFactory factory;
+  ResourceRegistry resources;
+  FactoryOnlyLibrary library;
+  library.registerNodes(factory, "old/Library", resources);
+  EXPECT_TRUE(factory.isRegistered("old.Act"));
+  EXPECT_TRUE(library.isRegistered());
+  try
+  {
+    library.registerNodes(factory, "old/Library");
+    FAIL() << "registered twice";
+  }
+  catch (const LogicError& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("node library 'old/Library' was already registered"));
+  }
+}
+
+TEST(NodeLibraryResources, ALibraryOverridingNeitherHookFailsNamingItself)
+{
+  NodeFactory factory;
+  HooklessLibrary library;
+  try
+  {
+    library.registerNodes(factory, "my_pkg/Empty");
+    FAIL() << "a library without nodes registered";
+  }
+  catch (const LogicError& e)
+  {
+    EXPECT_THAT(e.what(), HasSubstr("node library 'my_pkg/Empty' overrides neither"));
+  }
+  EXPECT_FALSE(library.isRegistered());
+}

@@ -38,7 +38,7 @@ NodeStatus GripperNode::onStart()
   timeout_s_ = getInput<double>("timeout_s").value();
   expect_grasp_ = close_ && getInput<bool>("expect_grasp").value();
   if (!(effort > 0.0) || !(settle_s_ > 0.0) || !(timeout_s_ > settle_s_))
-    throw RuntimeError(fullPath() + ": need max_effort_nm > 0 and 0 < settle_s < timeout_s");
+    throw RuntimeError("need max_effort_nm > 0 and 0 < settle_s < timeout_s");
   gripper_->command(close_, effort);
   started_s_ = still_since_s_ = nowS();
   last_position_rad_ = gripper_->position();

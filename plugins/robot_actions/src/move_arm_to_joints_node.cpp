@@ -27,17 +27,17 @@ NodeStatus MoveArmToJointsNode::onStart()
 {
   auto target = getInput<std::vector<double>>("positions");
   if (!target)
-    throw RuntimeError(fullPath() + ": " + target.error());
+    throw RuntimeError(target.error());
   const std::vector<std::string>& names = arm_->jointNames();
   if (target.value().size() != names.size())
-    throw RuntimeError(fullPath() + ": 'positions' has " + std::to_string(target.value().size()) +
-                       " values; the arm has " + std::to_string(names.size()) + " joints");
+    throw RuntimeError("'positions' has " + std::to_string(target.value().size()) + " values; the arm has " +
+                       std::to_string(names.size()) + " joints");
   const std::vector<double> now = arm_->currentPositions();
   double furthest_rad = 0.0;
   for (size_t i = 0; i < names.size(); ++i)
   {
     if (!std::isfinite(target.value()[i]))
-      throw RuntimeError(fullPath() + ": the target of " + names[i] + " is not a number");
+      throw RuntimeError("the target of " + names[i] + " is not a number");
     if (i < now.size())
       furthest_rad = std::max(furthest_rad, std::fabs(target.value()[i] - now[i]));
   }
@@ -48,14 +48,14 @@ NodeStatus MoveArmToJointsNode::onStart()
   {
     const double speed = getInput<double>("speed_rad_s").value();
     if (!(speed > 0.0))
-      throw RuntimeError(fullPath() + ": speed_rad_s must be positive");
+      throw RuntimeError("speed_rad_s must be positive");
     duration_s = std::max(kMinimumDurationS, furthest_rad / speed);
   }
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
-    throw RuntimeError(fullPath() + ": duration_s must be a positive number of seconds");
+    throw RuntimeError("duration_s must be a positive number of seconds");
   const std::string refusal = arm_->start({ target.value() }, { duration_s });
   if (!refusal.empty())
-    throw RuntimeError(fullPath() + ": the arm refused the motion: " + refusal);
+    throw RuntimeError("the arm refused the motion: " + refusal);
   return NodeStatus::RUNNING;
 }
 

@@ -19,10 +19,10 @@ NodeStatus WalkBaseNode::onStart()
   auto x = getInput<double>("x_m");
   auto y = getInput<double>("y_m");
   if (!x || !y)
-    throw RuntimeError(fullPath() + ": " + (!x ? x.error() : y.error()));
+    throw RuntimeError(!x ? x.error() : y.error());
   const std::string refusal = base_->start(x.value(), y.value(), getInput<double>("yaw_rad").value());
   if (!refusal.empty())
-    throw RuntimeError(fullPath() + ": the base refused the goal: " + refusal);
+    throw RuntimeError("the base refused the goal: " + refusal);
   return NodeStatus::RUNNING;
 }
 

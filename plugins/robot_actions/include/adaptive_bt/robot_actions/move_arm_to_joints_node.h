@@ -9,7 +9,7 @@ namespace adaptive_bt::robot_actions
 {
 /// Moves the arm to a joint configuration in one segment (ArmMotion).
 /// - onStart: checks the target (one position per arm joint, finite) and starts the motion;
-///   the arm's refusal throws, naming the node and the reason.
+///   the arm's refusal throws with the reason (the engine names the node).
 /// - onRunning: SUCCESS when the motion succeeded; FAILURE when the robot stopped it (its
 ///   message says why) or it was cancelled elsewhere; RUNNING while it moves.
 /// - onHalted: cancels the motion (the arm stops where it is).

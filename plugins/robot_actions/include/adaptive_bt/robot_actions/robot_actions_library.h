@@ -20,8 +20,8 @@ namespace adaptive_bt::robot_actions
 ///
 /// A node whose interface the host does not provide is still registered, so a tree that does
 /// not use it loads; a tree that does fails at load, naming the node and the missing type. A
-/// malformed goal (positions of the wrong length, a motion the arm refuses) throws, naming the
-/// node and the reason; a motion the robot stops (an overload, a lost heartbeat) is FAILURE.
+/// malformed goal (positions of the wrong length, a motion the arm refuses) throws with the
+/// reason (the engine adds the node's path); a motion the robot stops (an overload, a lost heartbeat) is FAILURE.
 class RobotActionsLibrary : public NodeLibrary
 {
 protected:

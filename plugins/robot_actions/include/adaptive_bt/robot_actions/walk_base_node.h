@@ -8,7 +8,7 @@
 namespace adaptive_bt::robot_actions
 {
 /// Walks the legged base to a planar pose in the world frame (BaseMotion).
-/// - onStart: starts the walk; a refused goal (not a finite pose) throws, naming the node.
+/// - onStart: starts the walk; a refused goal (not a finite pose) throws with the reason.
 /// - onRunning: SUCCESS on arrival, FAILURE when the walk failed or was cancelled elsewhere.
 /// - onHalted: stops the base where it is.
 class WalkBaseNode : public StatefulActionNode
