@@ -25,6 +25,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
+  <depend>tf2_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <!-- tinyxml2: the reference the engine's own XML reader is tested against (tests only). -->
