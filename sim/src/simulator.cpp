@@ -121,6 +121,28 @@ Eigen::Vector3d Simulator::valveHandleDirectionWorld(const std::string& name) co
   const size_t i = findByName(valves_, name, "valve");
   return handleDirectionWorld(valve_frames_world_[i], valves_[i].angle());
 }
+std::optional<Eigen::VectorXd> Simulator::headOnGraspConfiguration(const std::string& valve) const
+{
+  // The tool along the stem into the valve, the handle's bar along the tool's y.
+  const Eigen::Isometry3d base_T_world = armBaseWorld().inverse();
+  const Eigen::Vector3d x_tool = -(base_T_world.linear() * valveSpec(valve).axis_world).normalized();
+  const Eigen::Vector3d bar = base_T_world.linear() * valveHandleDirectionWorld(valve);
+  std::optional<Eigen::VectorXd> best;
+  for (const double sign : { 1.0, -1.0 })
+  {
+    const Eigen::Vector3d y_tool = (sign * (bar - bar.dot(x_tool) * x_tool)).normalized();
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.linear().col(0) = x_tool;
+    target.linear().col(1) = y_tool;
+    target.linear().col(2) = x_tool.cross(y_tool);
+    target.translation() = base_T_world * valveSpec(valve).hub_world;
+    const auto ik = config_.arm.inverseKinematics(target, q());
+    if (ik.converged && config_.arm.withinLimits(ik.q) && (!best || std::fabs(ik.q[5]) < std::fabs((*best)[5])))
+      best = ik.q;
+  }
+  return best;
+}
+
 const EStopSpec& Simulator::estopSpec(const std::string& name) const
 {
   return config_.estops[findByName(estops_, name, "e-stop")];

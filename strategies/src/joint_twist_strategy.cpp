@@ -36,7 +36,9 @@ protected:
     switch (phase_)
     {
       case Phase::OPENING:
-        if (!settled(g.position()))
+        // Still holding means the open command has not reached the jaws yet (under ROS it
+        // travels through a message queue): a still gripper is not yet an open one.
+        if (!settled(g.position()) || g.isGrasping())
           return NodeStatus::RUNNING;
         return startWindBack();
       case Phase::PLANNING_WIND:
@@ -153,7 +155,9 @@ private:
       return fail("no room to turn " + owner_->joint() + " back by the handle's symmetry (" + std::to_string(symmetry) +
                   " rad) for a regrasp");
     q[j] += back * turns * symmetry;
-    if (!owner_->hasPlanner())
+    // Planned only when the strategy knows its device: the jaws stay around the handle, so
+    // the plan must allow contact with it.
+    if (!owner_->hasPlanner() || !owner_->hasSetup())
       return startWinding({ q });
     MotionPlanRequest request;
     request.kind = MotionPlanRequest::Kind::TO_JOINTS;

@@ -13,14 +13,12 @@ namespace abt_test
 /// from the arm's current configuration, as "a;b;c;d;e;f"; "" when the IK does not converge.
 inline std::string valveGraspConfiguration(const adaptive_bt::sim::Simulator& sim, const std::string& valve)
 {
-  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.translation() = sim.armBaseWorld().inverse() * sim.valveSpec(valve).hub_world;
-  const auto ik = sim.arm().inverseKinematics(target, sim.q());
-  if (!ik.converged)
+  const std::optional<Eigen::VectorXd> q = sim.headOnGraspConfiguration(valve);
+  if (!q)
     return "";
   std::string out;
-  for (Eigen::Index i = 0; i < ik.q.size(); ++i)
-    out += (i ? ";" : "") + std::to_string(ik.q[i]);
+  for (Eigen::Index i = 0; i < q->size(); ++i)
+    out += (i ? ";" : "") + std::to_string((*q)[i]);
   return out;
 }
 

@@ -96,11 +96,14 @@ TEST(XmlReader, ReadsEveryXmlFileOfTheRepositoryAsTinyXmlDoes)
     expectSameAsTinyXml(read(fs::path(ABT_SOURCE_DIR) / file), file);
     ++files;
   }
-  for (const auto& entry : fs::directory_iterator(ABT_BENCH_TREES_DIR))
-  {
-    expectSameAsTinyXml(read(entry.path()), entry.path().string());
-    ++files;
-  }
+  // The shared benchmark trees sit beside the repository on the development machines, not in
+  // a fresh clone (CI): read them when they are there.
+  if (fs::is_directory(ABT_BENCH_TREES_DIR))
+    for (const auto& entry : fs::directory_iterator(ABT_BENCH_TREES_DIR))
+    {
+      expectSameAsTinyXml(read(entry.path()), entry.path().string());
+      ++files;
+    }
   EXPECT_GT(files, 30u);
 }
 

@@ -87,25 +87,8 @@ LockstepHost::RunResult LockstepHost::run(Tree& tree, double limit_s)
 
 bool LockstepHost::graspValveHubHeadOn(const std::string& valve, double move_time_s)
 {
-  // The tool along the stem into the valve, the handle's bar between the jaws (along the tool's
-  // y). Both ways round grip a T-bar; take the one that leaves the wrist roll nearer its centre.
-  const Eigen::Isometry3d base_T_world = sim_->armBaseWorld().inverse();
-  const Eigen::Vector3d x_tool = -(base_T_world.linear() * sim_->valveSpec(valve).axis_world).normalized();
-  const Eigen::Vector3d bar = base_T_world.linear() * sim_->valveHandleDirectionWorld(valve);
-  std::optional<Eigen::VectorXd> best;
-  for (const double sign : { 1.0, -1.0 })
-  {
-    const Eigen::Vector3d y_tool = (sign * (bar - bar.dot(x_tool) * x_tool)).normalized();
-    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.linear().col(0) = x_tool;
-    target.linear().col(1) = y_tool;
-    target.linear().col(2) = x_tool.cross(y_tool);
-    target.translation() = base_T_world * sim_->valveSpec(valve).hub_world;
-    const auto ik = sim_->arm().inverseKinematics(target, sim_->q());
-    if (ik.converged && sim_->arm().withinLimits(ik.q) && (!best || std::fabs(ik.q[5]) < std::fabs((*best)[5])))
-      best = ik.q;
-  }
-  if (!best || !sim_->startTrajectory({ { *best, move_time_s } }).empty())
+  const std::optional<Eigen::VectorXd> q = sim_->headOnGraspConfiguration(valve);
+  if (!q || !sim_->startTrajectory({ { *q, move_time_s } }).empty())
     return false;
   // The arm arrives a little after the setpoint (servo lag); the gripper then takes ~0.8 s.
   sim_->stepFor(move_time_s + 0.2);

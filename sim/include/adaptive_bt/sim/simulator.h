@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -240,6 +241,11 @@ public:
   const Eigen::Isometry3d& valveFrameWorld(const std::string& name) const;
   /// The world direction of the valve's handle now.
   Eigen::Vector3d valveHandleDirectionWorld(const std::string& name) const;
+  /// A joint configuration holding the valve's hub head-on, the bar between the jaws, either
+  /// way round the bar, whichever leaves the wrist roll nearer the centre of its range; empty
+  /// when neither is reachable. From the simulator's truth: for scripted set-ups and tests
+  /// (the strategies find the handle with perception).
+  std::optional<Eigen::VectorXd> headOnGraspConfiguration(const std::string& valve) const;
   const EStopSpec& estopSpec(const std::string& name) const;
 
   // Faults and events ----------------------------------------------------------------------

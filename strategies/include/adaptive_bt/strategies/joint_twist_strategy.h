@@ -26,7 +26,7 @@ namespace adaptive_bt::strategies
 /// it opens the gripper, turns the joint back by a whole number of the handle's symmetry (half
 /// a turn for a T-bar: where the jaws meet the bar again, from the handle angle measured
 /// through the wrist since the grasp) as far as the joint's range allows, planned through the
-/// planner when the host has one, and closes again. A regrasp that does not grasp fails the
+/// planner when the host has one and `device` is given, and closes again. A regrasp that does not grasp fails the
 /// attempt; every failure notes its reason (Strategy::noteFailure).
 ///
 /// Needs ArmMotion and GripperControl; with `device` also DevicePerception and MotionPlanner.
