@@ -3,6 +3,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 
+#include <algorithm>
+#include <memory>
 #include <string>
 
 #include "adaptive_bt/perception/camera_intrinsics.h"
@@ -32,23 +34,30 @@ inline std::string intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info,
   return "";
 }
 
-/// A mono8 image as a GrayImage (rows copied: GrayImage owns its pixels and has no row padding,
-/// and a message received as ConstPtr may not be taken apart). "" or why it cannot be used.
-inline std::string grayFromImage(const sensor_msgs::Image& image, perception::GrayImage& out)
+/// A mono8 image as a GrayImage. Without row padding (the hardware nodelet's images) the
+/// GrayImage borrows the message's pixels, keeping the message alive: no copy. Padded rows are
+/// copied without their padding. "" or why the image cannot be used.
+inline std::string grayFromImage(const sensor_msgs::ImageConstPtr& image, perception::GrayImage& out)
 {
-  if (image.encoding != "mono8" && image.encoding != "8UC1")
-    return "the image is " + image.encoding + "; perception reads mono8";
-  if (image.step < image.width || image.data.size() < size_t(image.step) * image.height)
-    return "the image's " + std::to_string(image.data.size()) + " bytes do not hold " + std::to_string(image.height) +
-           " rows of " + std::to_string(image.step) + " bytes (" + std::to_string(image.width) + " px wide)";
-  out = perception::GrayImage(int(image.width), int(image.height));
-  out.stamp_s = image.header.stamp.toSec();
-  if (image.step == image.width)
-    out.pixels.assign(image.data.begin(), image.data.begin() + long(out.pixels.size()));
-  else
-    for (uint32_t row = 0; row < image.height; ++row)
-      std::copy_n(image.data.begin() + long(size_t(row) * image.step), image.width,
-                  out.pixels.begin() + long(size_t(row) * image.width));
+  if (image->encoding != "mono8" && image->encoding != "8UC1")
+    return "the image is " + image->encoding + "; perception reads mono8";
+  if (image->step < image->width || image->data.size() < size_t(image->step) * image->height)
+    return "the image's " + std::to_string(image->data.size()) + " bytes do not hold " + std::to_string(image->height) +
+           " rows of " + std::to_string(image->step) + " bytes (" + std::to_string(image->width) + " px wide)";
+  const double stamp_s = image->header.stamp.toSec();
+  if (image->step == image->width)
+  {
+    // The deleter holds the message: the pixels live as long as any copy of the image.
+    std::shared_ptr<const void> owner(image.get(), [keep = image](const void*) {});
+    out = perception::GrayImage::borrow(int(image->width), int(image->height), image->data.data(), std::move(owner),
+                                        stamp_s);
+    return "";
+  }
+  out = perception::GrayImage(int(image->width), int(image->height));
+  out.stamp_s = stamp_s;
+  for (uint32_t row = 0; row < image->height; ++row)
+    std::copy_n(image->data.begin() + long(size_t(row) * image->step), image->width,
+                out.pixels.begin() + long(size_t(row) * image->width));
   return "";
 }
 

@@ -222,7 +222,7 @@ private:
       return true;
     }
     perception::GrayImage gray;
-    if (auto why = grayFromImage(*image, gray); !why.empty())
+    if (auto why = grayFromImage(image, gray); !why.empty())
     {
       obs.message = why;
       return true;

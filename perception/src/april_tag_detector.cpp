@@ -88,13 +88,13 @@ std::vector<TagObservation> AprilTagDetector::detect(const GrayImage& image, con
                                                      const TagSizeFn& tag_size_m)
 {
   if (image.width != intrinsics.width || image.height != intrinsics.height ||
-      image.pixels.size() != size_t(image.width) * size_t(image.height))
+      image.size() != size_t(image.width) * size_t(image.height))
     throw std::invalid_argument("AprilTagDetector::detect: the image is " + std::to_string(image.width) + " x " +
-                                std::to_string(image.height) + " with " + std::to_string(image.pixels.size()) +
+                                std::to_string(image.height) + " with " + std::to_string(image.size()) +
                                 " pixels; the camera's intrinsics are for " + std::to_string(intrinsics.width) + " x " +
                                 std::to_string(intrinsics.height));
   // image_u8_t's fields are const: it can only be initialised. The library reads, never writes.
-  image_u8_t wrapped { image.width, image.height, image.width, const_cast<uint8_t*>(image.pixels.data()) };
+  image_u8_t wrapped { image.width, image.height, image.width, const_cast<uint8_t*>(image.data()) };
   DetectionList detections { apriltag_detector_detect(library_->detector, &wrapped) };
 
   // The library's corner coordinates put a pixel's centre at +0.5, as ours do (checked on

@@ -213,12 +213,12 @@ HandleAngleMeasurement HandleAngleEstimator::estimate(const GrayImage& image, co
   const Template& t = *template_;
   HandleAngleMeasurement m;
   m.symmetry_rad = t.model.symmetryRad();
-  if (image.empty() || image.pixels.size() != size_t(image.width) * size_t(image.height))
+  if (image.empty() || image.size() != size_t(image.width) * size_t(image.height))
   {
     m.message = "the image is empty or its pixel count does not match its size";
     return m;
   }
-  const cv::Mat source(image.height, image.width, CV_8U, const_cast<uint8_t*>(image.pixels.data()));
+  const cv::Mat source(image.height, image.width, CV_8U, const_cast<uint8_t*>(image.data()));
   // The hub, coarse to fine: a 5 × 5 lattice over the search radius, then a 5 × 5 lattice a
   // quarter as wide around the best, both on the coarse grid; then 3 × 3 on the fine grid.
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
