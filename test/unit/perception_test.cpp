@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "adaptive_bt/perception/april_tag_detector.h"
 #include "adaptive_bt/sim_camera/wrist_camera_renderer.h"
@@ -91,6 +92,34 @@ TEST_F(TagDetectorTest, NoisyBlurredUnevenlyLitImagesStillGiveEveryTag)
     EXPECT_EQ(seen.size(), tags.size());
     expectFound(tags, seen, 0.006, 0.12);
   }
+}
+
+TEST_F(TagDetectorTest, ABorrowedImageIsReadInPlaceAndDetectedAsTheOwnedOne)
+{
+  // What the perception nodelet does with a ROS message: the detector reads pixels another
+  // object owns, which the image keeps alive.
+  const auto tags = fiveTags();
+  auto owner = std::make_shared<perception::GrayImage>(camera_.render(test::tagsOnlySnapshot(tags, 2)));
+  const std::uint8_t* pixels = owner->pixels.data();
+  perception::GrayImage borrowed =
+      perception::GrayImage::borrow(owner->width, owner->height, pixels, owner, owner->stamp_s);
+  const auto expected = detect(*owner);
+  const std::weak_ptr<perception::GrayImage> watch = owner;
+  owner.reset();
+  ASSERT_FALSE(watch.expired()) << "the borrowed image keeps its owner alive";
+  EXPECT_EQ(borrowed.data(), pixels);
+  const auto seen = detect(borrowed);
+  ASSERT_EQ(seen.size(), expected.size());
+  for (size_t k = 0; k < seen.size(); ++k)
+  {
+    EXPECT_EQ(seen[k].id, expected[k].id);
+    EXPECT_TRUE(seen[k].pose_camera.isApprox(expected[k].pose_camera, 1e-12));
+  }
+  // A write copies the pixels in and lets the owner go.
+  borrowed.at(0, 0) = 0;
+  EXPECT_FALSE(borrowed.isBorrowed());
+  EXPECT_EQ(borrowed.size(), size_t(borrowed.width) * size_t(borrowed.height));
+  EXPECT_TRUE(watch.expired());
 }
 
 TEST_F(TagDetectorTest, NoiseChangesWithTheFrameAndRepeatsForTheSameFrame)
