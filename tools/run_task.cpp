@@ -36,7 +36,8 @@ void onSigint(int)
   g_interrupts = g_interrupts + 1;
 }
 
-/// Prints what changed in a task's progress since the last feedback.
+/// Prints what changed in a task's progress since the last feedback (the attempt that ended,
+/// then the one that started: a tick often does both).
 class ProgressPrinter
 {
 public:
@@ -47,15 +48,18 @@ public:
       adaptive_bt::TaskProgress& last = last_[t.task];
       if (t.started && !last.started)
         std::printf("[%s] started\n", t.task.c_str());
+      if (t.ended_attempt != last.ended_attempt && t.ended_attempt > 0)
+        std::printf("[%s] attempt %d ended: %s%s%s (%s)\n", t.task.c_str(), t.ended_attempt, t.ended_outcome.c_str(),
+                    t.ended_by.empty() ? "" : " by ", t.ended_by.c_str(), t.end_reason.c_str());
       if (t.attempt != last.attempt || t.strategy != last.strategy)
       {
         if (!t.strategy.empty())
           std::printf("[%s] attempt %d: %s (counted so far %d) — %s\n", t.task.c_str(), t.attempt, t.strategy.c_str(),
                       t.counted_attempts, t.explanation.c_str());
       }
-      if (!t.end_reason.empty() && (t.end_reason != last.end_reason || t.ended_by != last.ended_by))
-        std::printf("[%s] attempt %d ended%s%s: %s\n", t.task.c_str(), t.attempt, t.ended_by.empty() ? "" : " by ",
-                    t.ended_by.c_str(), t.end_reason.c_str());
+      if (!t.stop_reason.empty() && t.stop_reason != last.stop_reason)
+        std::printf("[%s] stopping (%s): the strategy halts, the recovery runs\n", t.task.c_str(),
+                    t.stop_reason.c_str());
       if (t.strategy.empty() && !t.explanation.empty() && t.explanation != last.explanation)
         std::printf("[%s] no strategy: %s\n", t.task.c_str(), t.explanation.c_str());
       if (last.running && !t.running && t.started)

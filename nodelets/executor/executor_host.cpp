@@ -48,8 +48,11 @@ adaptive_bt::TaskProgress toMessage(const AdaptiveTaskProgress& p)
   m.strategy = p.strategy;
   m.parameter = p.parameter;
   m.explanation = p.explanation;
+  m.ended_attempt = p.ended_attempt;
+  m.ended_outcome = p.ended_outcome;
   m.ended_by = p.ended_by;
   m.end_reason = p.end_reason;
+  m.stop_reason = p.stop_reason;
   return m;
 }
 }  // namespace

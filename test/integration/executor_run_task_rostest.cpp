@@ -81,6 +81,11 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   }
   EXPECT_TRUE(attempt_ended);
   EXPECT_TRUE(task_ended);
+  // The strategies cannot tell the robot from the lockstep one: the wrist strategy's regrasps
+  // (open, wind back, close, is something held?) succeed as they do in lockstep, where no
+  // attempt of this run fails (robot_actions_test runs the same tree).
+  for (const auto& e : events.history())
+    EXPECT_FALSE(e.type == "attempt_ended" && e.outcome == "strategy_failed") << e.json;
   bool headroom = false;
   for (const auto& s : status.history())
     for (const auto& h : s.headroom)

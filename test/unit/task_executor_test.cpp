@@ -301,7 +301,12 @@ TEST(TaskExecutor, AFailedTaskAbortsTheGoalWithItsReasonAndCountedAttempts)
   EXPECT_EQ(g.tasks[0].counted_attempts, 2);
   EXPECT_FALSE(g.tasks[0].success);
   EXPECT_THAT(g.exit_reason, HasSubstr("tree 'Main' returned FAILURE; task 't': " + g.tasks[0].exit_reason));
-  EXPECT_EQ(k.executor->progress()[0].ended_by, "limit");
+  const AdaptiveTaskProgress& p = k.executor->progress()[0];
+  EXPECT_EQ(p.ended_attempt, 2);
+  EXPECT_EQ(p.ended_outcome, "condition_fired");
+  EXPECT_EQ(p.ended_by, "limit");
+  EXPECT_FALSE(p.end_reason.empty());
+  EXPECT_FALSE(p.running);
 }
 
 TEST(TaskExecutor, CancelStopsWithRecoveryAndIsPreemptedOnlyAfterIt)
@@ -318,6 +323,7 @@ TEST(TaskExecutor, CancelStopsWithRecoveryAndIsPreemptedOnlyAfterIt)
   EXPECT_TRUE(k.executor->takeEndedGoals().empty());
   k.tick();
   EXPECT_FALSE(k.kit.journal->arm_moving);  // halted in the next tick
+  EXPECT_EQ(k.executor->progress()[0].stop_reason, "operator pressed Ctrl-C");
   std::vector<GoalResult> ended;
   for (int i = 0; i < 20 && ended.empty(); ++i)
   {

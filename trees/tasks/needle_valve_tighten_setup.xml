@@ -7,8 +7,12 @@
          grasp_q="q1;q2;q3;q4;q5;q6"    joint positions (rad) holding the hub head-on
        The Setup is skipped while the hub is held (after a strategy switch the arm keeps it).
        Needs JointStateSource, DeviceStateSource, ArmMotion and GripperControl.
-       The joint state counts as stale after 0.1 s (the lockstep demo: 0.05 s): under ROS the
-       reading travels through a message queue on shared cores. -->
+       The joint state counts as stale after 0.25 s (the lockstep demo: 0.05 s). Under ROS the
+       reading travels through the executor's callback queue, and on a loaded machine (two
+       cores shared by several builds) that queue was seen 0.15 s behind at twice real time: a
+       stale reading then ends the attempt, and as the next attempts start in the same
+       starved ticks they end too, using up max_attempts within milliseconds. The check is the
+       backstop for a sensor that stopped; the hardware enforces the hard limits itself. -->
   <BehaviorTree ID="Tighten">
     <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
       <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
@@ -22,7 +26,7 @@
                 nominal_attempt_duration_s="3.5" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
       <TaskCondition name="valve_tight" type="adaptive_bt/EffortSignatureCondition" joint="joint6"
                      threshold_nm="3.25" samples="5" strategies="strong"/>
-      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.1"/>
+      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.25"/>
       <Setup><SubTree ID="GraspHub" grasp_q="{grasp_q}"/></Setup>
       <!-- Hold still on the hub: the next attempt's strategy takes over from here. -->
       <Recovery><adaptive_bt.StopArm/></Recovery>

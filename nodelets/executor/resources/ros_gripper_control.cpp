@@ -38,10 +38,12 @@ void RosGripperControl::command(bool close, double max_effort_nm)
   adaptive_bt::GripperCommandGoal goal;
   goal.close = close;
   goal.max_effort = max_effort_nm;
+  in_flight_ = true;
   client_->sendGoal(
       goal,
       [this](const actionlib::SimpleClientGoalState& state, const adaptive_bt::GripperCommandResultConstPtr& result)
       {
+        in_flight_ = false;
         if (state == actionlib::SimpleClientGoalState::SUCCEEDED && result)
           grasping_ = result->grasped;
       });
@@ -59,6 +61,11 @@ double RosGripperControl::position() const
   if (joint_index_ >= r.names.size() || joint_index_ >= r.position_rad.size())
     return held_rad_;
   const double reading = r.position_rad[joint_index_];
+  if (in_flight_)
+  {
+    held_rad_ = reading;
+    return reading;
+  }
   if (std::isnan(held_rad_) || std::fabs(reading - held_rad_) > deadband_rad_)
     held_rad_ = reading;
   return held_rad_;

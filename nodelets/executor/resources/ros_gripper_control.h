@@ -14,16 +14,17 @@ namespace adaptive_bt::nodelets
 {
 /// GripperControl as an actionlib client of the hardware nodelet's `gripper/command`.
 /// - command() sends the goal (a newer one replaces the running one, as in lockstep).
-/// - position() is the gripper joint's position in the latest joint state (NaN before any),
-///   held within a deadband: the reading carries sensor noise (0.1 mrad in the simulator),
-///   while callers tell still jaws by an unchanged position, as they see the true angle in
-///   lockstep (SimGripper). The value moves to the reading when they differ by more than
-///   `deadband_rad` (1 mrad: ten standard deviations of the simulator's noise, well below any
-///   jaw motion that matters), so still jaws read exactly constant and moving jaws follow.
-/// - isGrasping() is what the last finished command's result said; opening clears it at once.
-///   The hardware answers once the jaws have been still for 25 control periods (50 ms on the
-///   Z1), so right after a close it still says false where the simulator already says true:
-///   wait for the jaws to settle before asking (the robot actions and JointTwistStrategy do).
+/// - isGrasping() is what the last finished command's result said (the hardware answers once
+///   the jaws have been still for 25 control periods, 50 ms on the Z1); opening clears it at once.
+/// - position() is the gripper joint's position in the latest joint state (NaN before any).
+///   Callers (JointTwistStrategy, the robot actions) take jaws whose position stops changing as
+///   settled and then ask isGrasping(), as in lockstep, where SimGripper reports the true,
+///   noiseless angle. Here the reading carries sensor noise (0.1 mrad in the simulator), and
+///   whether something is held is known only from the command's result. So while a command is
+///   in flight position() is the raw reading (its noise keeps it changing: not settled yet); once
+///   the result has come it is held within `deadband_rad` (1 mrad: ten standard deviations of the
+///   simulator's noise, below any jaw motion that matters), so still jaws read exactly constant
+///   and jaws pushed open or closed follow.
 /// A command while the action is not connected is dropped with an error in the log; the jaws
 /// then do not move, which a caller sees as a close that holds nothing.
 /// The action client is created by connect() (see RosArmMotion).
@@ -50,6 +51,7 @@ private:
   std::string joint_;
   std::shared_ptr<const RosJointStateSource> joint_states_;
   bool grasping_ = false;
+  bool in_flight_ = false;  // a command was sent and its result has not come
   double deadband_rad_;
   mutable size_t joint_index_ = 0;  // where the gripper joint was in the last message
   mutable double held_rad_;         // what position() reports (NaN: nothing yet)

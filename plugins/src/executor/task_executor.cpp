@@ -539,8 +539,6 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
         p->strategy = e.selection.strategy;
         p->parameter = e.selection.parameter;
         p->explanation = e.selection.reason;
-        p->ended_by.clear();
-        p->end_reason.clear();
         break;
       case RuntimeEvent::Type::SELECTION_FAILED:
         p->counted_attempts = e.counted_attempts;
@@ -548,8 +546,9 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
         p->explanation = e.selection.reason;
         break;
       case RuntimeEvent::Type::ATTEMPT_ENDED:
-        p->attempt = e.attempt_index + 1;
         p->counted_attempts = e.counted_attempts;
+        p->ended_attempt = e.attempt_index + 1;
+        p->ended_outcome = toStr(e.attempt.record.outcome);
         p->ended_by = e.attempt.record.ended_by;
         p->end_reason = e.attempt.record.reason;
         break;
@@ -558,7 +557,7 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
         p->counted_attempts = e.counted_attempts;
         break;
       case RuntimeEvent::Type::STOP_REQUESTED:
-        p->end_reason = "stopping: " + e.reason;
+        p->stop_reason = e.reason;
         break;
       case RuntimeEvent::Type::PLUGIN_ERROR:
         break;

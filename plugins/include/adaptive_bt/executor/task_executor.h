@@ -38,8 +38,12 @@ struct AdaptiveTaskProgress
   std::string strategy;     ///< the strategy of that attempt ("" when none was selected)
   double parameter = 0.0;   ///< its continuous parameter (0 when it has none)
   std::string explanation;  ///< the selector's reason for the choice, or why nothing was feasible
-  std::string ended_by;     ///< the condition (or plugin) that ended the last attempt ("" none)
-  std::string end_reason;   ///< how the last attempt ended, in words
+  // The last attempt that ended (kept when the next one starts, often in the same tick).
+  int ended_attempt = 0;      ///< its 1-based number; 0 before the first ended
+  std::string ended_outcome;  ///< task_complete, condition_fired, strategy_finished, ...
+  std::string ended_by;       ///< the condition (or plugin) that ended it ("" none)
+  std::string end_reason;     ///< how it ended, in words
+  std::string stop_reason;    ///< "" unless a stop was requested (the goal's cancel)
 };
 
 /// One adaptive task in a goal's result.
