@@ -493,6 +493,15 @@ void ExecutorHost::sendResult(const GoalResult& r)
   }
   result.plugin_errors = r.plugin_errors;
   Server::GoalHandle& gh = it->second;
+  // The feedback as the goal ended (its last attempt's end), before the result: once the
+  // result is sent the client takes no more feedback.
+  if (!r.progress.empty())
+  {
+    adaptive_bt::RunTaskFeedback feedback;
+    for (const AdaptiveTaskProgress& p : r.progress)
+      feedback.tasks.push_back(toMessage(p));
+    gh.publishFeedback(feedback);
+  }
   ROS_INFO("executor '%s': goal %s %s%s%s", name_.c_str(), gh.getGoalID().id.c_str(), toStr(r.state),
            r.exit_reason.empty() ? "" : ": ", r.exit_reason.c_str());
   switch (r.state)

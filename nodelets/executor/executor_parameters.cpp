@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <stdexcept>
 
 namespace adaptive_bt::nodelets
@@ -124,7 +125,19 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
   readString(pnh, "tree", p.tree, true);
 
   XmlRpc::XmlRpcValue v;
-  if (lookup(pnh, "plugins", v))
+  if (lookup(pnh, "plugins", v) && v.getType() == XmlRpc::XmlRpcValue::TypeString)
+  {
+    // From the command line (_plugins:="[a, b]") or a launch file's <param value="a b"/> the
+    // list arrives as text: names separated by commas, semicolons or blanks, brackets optional.
+    std::string text = static_cast<std::string>(v), name;
+    for (char& c : text)
+      if (c == '[' || c == ']' || c == ',' || c == ';')
+        c = ' ';
+    std::istringstream names(text);
+    while (names >> name)
+      p.plugins.push_back(name);
+  }
+  else if (lookup(pnh, "plugins", v))
   {
     if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
       fail("plugins", "is " + typeName(v) + "; expected a list of lookup names, e.g. [my_pkg/MyNodes]");

@@ -21,7 +21,7 @@ struct ProviderSpec
 struct ExecutorParameters
 {
   std::string tree;                     ///< ~tree: the tree document (required)
-  std::vector<std::string> plugins;     ///< ~plugins: lookup names to load or check
+  std::vector<std::string> plugins;     ///< ~plugins: lookup names to load or check (a list, or text "a, b")
   std::string experience = ":memory:";  ///< ~experience: SQLite file, ":memory:" by default
   RuntimeOptions runtime;           ///< ~run, ~ablation, ~device_instance, ~seed, ~trial_index, ~include_earlier_trials
   double min_tick_rate_hz = 50.0;   ///< ~min_tick_rate_hz: ticks without joint states

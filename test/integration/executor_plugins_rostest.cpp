@@ -162,13 +162,20 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
         p.setParam("plugins", std::vector<std::string> { "adaptive_bt_test_plugins/CounterNodes", "no_pkg/NoNodes" });
       },
       "parameter ~plugins[1]: unknown plugin 'no_pkg/NoNodes'; declared node libraries: " },
-    { "/plugins_as_text_executor",
+    { "/plugins_as_number_executor",
       [&](ros::NodeHandle& p)
       {
         p.setParam("tree", good_tree);
-        p.setParam("plugins", "adaptive_bt_test_plugins/CounterNodes");
+        p.setParam("plugins", 5);
       },
-      "parameter ~plugins: is a string; expected a list of lookup names" },
+      "parameter ~plugins: is an integer; expected a list of lookup names" },
+    { "/unknown_plugin_in_text_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", "[adaptive_bt_test_plugins/CounterNodes, no_pkg/Other]");
+      },
+      "parameter ~plugins[1]: unknown plugin 'no_pkg/Other'" },
     { "/bad_rate_executor",
       [&](ros::NodeHandle& p)
       {
@@ -221,8 +228,8 @@ TEST(ExecutorPlugins, TheManagerAndTheOtherNodeletsStayUp)
                            [](ros::NodeHandle& p)
                            {
                              p.setParam("tree", privateParam("good_tree"));
-                             p.setParam("plugins",
-                                        std::vector<std::string> { "adaptive_bt_test_plugins/CounterNodes" });
+                             // As text, the way _plugins:=... arrives from a command line.
+                             p.setParam("plugins", "adaptive_bt_test_plugins/CounterNodes");
                            }));
   abt_test::RunTaskClient second("/second_executor/run_task", true);
   EXPECT_TRUE(waitFor([&] { return second.isServerConnected(); }, 30.0));

@@ -275,6 +275,10 @@ TEST(TaskExecutor, FeedbackAndResultComeFromTheRuntimeEvents)
   EXPECT_TRUE(g.tasks[0].success);
   EXPECT_EQ(g.tasks[0].counted_attempts, 1);
   EXPECT_EQ(g.tasks[0].attempts, 1);
+  ASSERT_EQ(g.progress.size(), 1u);  // the final feedback: the last attempt's end
+  EXPECT_FALSE(g.progress[0].running);
+  EXPECT_EQ(g.progress[0].ended_attempt, 1);
+  EXPECT_EQ(g.progress[0].ended_outcome, "task_complete");
   EXPECT_FALSE(k.executor->activeGoal());
   EXPECT_TRUE(k.executor->treeState().empty());
   EXPECT_EQ(k.executor->tick(), NodeStatus::IDLE);

@@ -435,6 +435,7 @@ void TaskExecutor::finish(GoalState state, const std::string& reason)
   r.state = state;
   r.success = state == GoalState::SUCCEEDED;
   r.plugin_errors = g.plugin_errors;
+  r.progress = progress_;
   std::string failed_tasks;
   for (const auto& task : g.started_tasks)
   {

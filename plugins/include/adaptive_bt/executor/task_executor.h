@@ -70,6 +70,9 @@ struct GoalResult
   std::vector<AdaptiveTaskOutcome> tasks;
   /// Every plugin error of the goal ("strategy 'a' (pkg/Type): what it threw"), in order.
   std::vector<std::string> plugin_errors;
+  /// The feedback as it stood when the goal ended (the last attempt's end included), for a
+  /// wrapper to send before the result: the next goal may start in the same tick.
+  std::vector<AdaptiveTaskProgress> progress;
 };
 
 /// Where the tree document comes from: a file, or text (tests) with a name for messages.
