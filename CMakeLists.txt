@@ -494,7 +494,7 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
 
     # The executor (docs/executor.md) under a master, in one manager with the simulated
     # hardware: the real run, cancel with recovery, the standalone executor killed (heartbeat).
-    foreach(ex_case run_task cancel heartbeat plugins)
+    foreach(ex_case run_task cancel heartbeat plugins fault)
       add_rostest_gtest(executor_${ex_case}_rostest test/integration/executor_${ex_case}.test
         test/integration/executor_${ex_case}_rostest.cpp)
       target_include_directories(executor_${ex_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
@@ -505,9 +505,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
         ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
     endforeach()
-    # The integrator's plugins and the bad starts need the test plugin package.
-    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_plugins.test PROPERTIES
-      FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+    # The integrator's plugins, the bad starts and ScriptedHardware need the test plugin package.
+    foreach(ex_case plugins fault)
+      set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
+        FIXTURES_REQUIRED test_plugins ENVIRONMENT "${ABT_PLUGIN_ENV}")
+    endforeach()
 
     # A rostest: the node library loaded by a ROS node under a master.
     add_rostest_gtest(plugin_rostest test/integration/plugin_loading.test test/integration/plugin_rostest.cpp)
