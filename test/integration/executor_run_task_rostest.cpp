@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
 
+#include <cstdio>
 #include <iostream>
 
 #include "../common/valve_grasp_configuration.h"
@@ -108,6 +109,9 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   EXPECT_EQ(counts.trials, 1u);
   EXPECT_EQ(counts.attempts, uint64_t(result->tasks[0].attempts));
   EXPECT_GT(counts.samples, counts.attempts);
+  // The file is this run's alone (an anonymous name): leave nothing behind.
+  for (const char* suffix : { "", "-wal", "-shm" })
+    std::remove((privateParam("experience") + suffix).c_str());
 }
 
 int main(int argc, char** argv)
