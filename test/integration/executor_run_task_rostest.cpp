@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
 
+#include <cstdio>
 #include <iostream>
 
 #include "../common/valve_grasp_configuration.h"
@@ -81,6 +82,11 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   }
   EXPECT_TRUE(attempt_ended);
   EXPECT_TRUE(task_ended);
+  // The strategies cannot tell the robot from the lockstep one: the wrist strategy's regrasps
+  // (open, wind back, close, is something held?) succeed as they do in lockstep, where no
+  // attempt of this run fails (robot_actions_test runs the same tree).
+  for (const auto& e : events.history())
+    EXPECT_FALSE(e.type == "attempt_ended" && e.outcome == "strategy_failed") << e.json;
   bool headroom = false;
   for (const auto& s : status.history())
     for (const auto& h : s.headroom)
@@ -103,6 +109,9 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   EXPECT_EQ(counts.trials, 1u);
   EXPECT_EQ(counts.attempts, uint64_t(result->tasks[0].attempts));
   EXPECT_GT(counts.samples, counts.attempts);
+  // The file is this run's alone (an anonymous name): leave nothing behind.
+  for (const char* suffix : { "", "-wal", "-shm" })
+    std::remove((privateParam("experience") + suffix).c_str());
 }
 
 int main(int argc, char** argv)
