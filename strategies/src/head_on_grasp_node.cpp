@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/joint_twist_strategy.h"
 
 namespace adaptive_bt::strategies
@@ -17,7 +18,7 @@ NodeStatus HeadOnGraspNode::onStart()
     return NodeStatus::SUCCESS;
   owner_->gripper().command(false, owner_->gripEffortNm());
   phase_ = Phase::OPENING;
-  settle_ = 0;
+  settle_.reset();
   return NodeStatus::RUNNING;
 }
 
@@ -27,33 +28,17 @@ NodeStatus HeadOnGraspNode::fail(const std::string& why)
   return NodeStatus::FAILURE;
 }
 
-bool HeadOnGraspNode::settled(double position)
-{
-  settle_ = std::fabs(position - last_position_) < 1e-9 ? settle_ + 1 : 0;
-  last_position_ = position;
-  return settle_ >= 5;
-}
-
 Eigen::Isometry3d HeadOnGraspNode::graspPose(double bar_sign) const
 {
-  const Eigen::Matrix3d device = observation_.pose_base.linear();
-  const Eigen::Vector3d x_tool = -device.col(2);  // into the valve, along its stem
-  const double a = observation_.handle_angle_rad;
-  const Eigen::Vector3d bar = device * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-  const Eigen::Vector3d y_tool = (bar_sign * (bar - bar.dot(x_tool) * x_tool)).normalized();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = x_tool;
-  pose.linear().col(1) = y_tool;
-  pose.linear().col(2) = x_tool.cross(y_tool);
-  pose.translation() = observation_.pose_base.translation();
-  return pose;
+  // The other way round the bar is the handle turned by half a turn.
+  return motion_requests::headOnGraspPose(observation_.pose_base,
+                                          observation_.handle_angle_rad + (bar_sign < 0 ? M_PI : 0.0));
 }
 
 NodeStatus HeadOnGraspNode::requestApproachPlan()
 {
   Candidate& c = candidates_[planning_];
-  Eigen::Isometry3d pre_grasp = graspPose(c.bar_sign);
-  pre_grasp.translation() -= owner_->approachOffsetM() * pre_grasp.linear().col(0);
+  const Eigen::Isometry3d pre_grasp = motion_requests::preGraspPose(graspPose(c.bar_sign), owner_->approachOffsetM());
   MotionPlanRequest request;
   request.kind = MotionPlanRequest::Kind::TO_TOOL_POSE;
   request.goal_tool_pose = pre_grasp;
@@ -93,7 +78,7 @@ NodeStatus HeadOnGraspNode::onRunning()
   {
     case Phase::OPENING:
     {
-      if (!settled(gripper.position()))
+      if (!settle_.settled(gripper.position()))
         return NodeStatus::RUNNING;
       const std::string why = perception.request(owner_->device());
       if (!why.empty())
@@ -181,11 +166,11 @@ NodeStatus HeadOnGraspNode::onRunning()
         return fail("the grasp motion did not arrive: " + st.message);
       gripper.command(true, owner_->gripEffortNm());
       phase_ = Phase::CLOSING;
-      settle_ = 0;
+      settle_.reset();
       return NodeStatus::RUNNING;
     }
     case Phase::CLOSING:
-      if (!settled(gripper.position()))
+      if (!settle_.settled(gripper.position()))
         return NodeStatus::RUNNING;
       if (!gripper.isGrasping())
         return fail("the gripper closed on nothing at " + owner_->device() + "'s hub");

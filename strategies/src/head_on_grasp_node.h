@@ -7,6 +7,7 @@
 #include "adaptive_bt/core/tree_node.h"
 #include "adaptive_bt/motion_planner.h"
 #include "adaptive_bt/perception.h"
+#include "gripper_settle.h"
 
 namespace adaptive_bt::strategies
 {
@@ -55,7 +56,6 @@ private:
   NodeStatus requestApproachPlan();
   NodeStatus startBestApproach();
   Eigen::Isometry3d graspPose(double bar_sign) const;
-  bool settled(double position);
 
   JointTwistStrategy* owner_;
   Phase phase_ = Phase::OPENING;
@@ -63,8 +63,7 @@ private:
   std::vector<Candidate> candidates_;
   size_t planning_ = 0;  ///< index into candidates_ being planned
   std::string plan_failures_;
-  int settle_ = 0;
-  double last_position_ = 0.0;
+  GripperSettle settle_;
 };
 
 }  // namespace adaptive_bt::strategies

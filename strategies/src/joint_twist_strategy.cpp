@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gripper_settle.h"
 #include "head_on_grasp_node.h"
 
 namespace adaptive_bt::strategies
@@ -26,7 +27,7 @@ protected:
       return startTwist();
     owner_->gripper().command(false, owner_->gripEffortNm());
     phase_ = Phase::OPENING;
-    settle_ = 0;
+    settle_.reset();
     return NodeStatus::RUNNING;
   }
 
@@ -38,7 +39,7 @@ protected:
       case Phase::OPENING:
         // Still holding means the open command has not reached the jaws yet (under ROS it
         // travels through a message queue): a still gripper is not yet an open one.
-        if (!settled(g.position()) || g.isGrasping())
+        if (!settle_.settled(g.position()) || g.isGrasping())
           return NodeStatus::RUNNING;
         return startWindBack();
       case Phase::PLANNING_WIND:
@@ -60,11 +61,11 @@ protected:
           return fail("turning " + owner_->joint() + " back for the regrasp did not arrive: " + st.message);
         g.command(true, owner_->gripEffortNm());
         phase_ = Phase::CLOSING;
-        settle_ = 0;
+        settle_.reset();
         return NodeStatus::RUNNING;
       }
       case Phase::CLOSING:
-        if (!settled(g.position()))
+        if (!settle_.settled(g.position()))
           return NodeStatus::RUNNING;
         if (!g.isGrasping())
           return fail("the regrasp closed on nothing");
@@ -106,14 +107,6 @@ private:
   {
     owner_->noteFailure(why);
     return NodeStatus::FAILURE;
-  }
-
-  /// The gripper stopped moving (a few ticks without change).
-  bool settled(double position)
-  {
-    settle_ = std::fabs(position - last_position_) < 1e-9 ? settle_ + 1 : 0;
-    last_position_ = position;
-    return settle_ >= 5;
   }
 
   NodeStatus startTwist()
@@ -193,8 +186,7 @@ private:
 
   JointTwistStrategy* owner_;
   Phase phase_ = Phase::TWISTING;
-  int settle_ = 0;
-  double last_position_ = 0.0;
+  GripperSettle settle_;
 };
 }  // namespace
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// The arm configuration that holds a valve's hub head-on, from the simulator's model: what the
-// tests hand a tree's setup as `grasp_q` until strategies approach devices by themselves.
+// The arm configuration that holds a valve's hub head-on (the bar between the jaws), from the
+// simulator's truth: what the tests hand a tree's setup as `grasp_q` (trees whose strategies
+// do not grasp by themselves, i.e. have no device= parameter).
 #include <string>
 #include <vector>
 
@@ -9,8 +10,7 @@
 
 namespace abt_test
 {
-/// Joint positions (rad, arm order) putting the tool at `valve`'s hub, by inverse kinematics
-/// from the arm's current configuration, as "a;b;c;d;e;f"; "" when the IK does not converge.
+/// Simulator::headOnGraspConfiguration() as "a;b;c;d;e;f" (rad, arm order); "" when out of reach.
 inline std::string valveGraspConfiguration(const adaptive_bt::sim::Simulator& sim, const std::string& valve)
 {
   const std::optional<Eigen::VectorXd> q = sim.headOnGraspConfiguration(valve);

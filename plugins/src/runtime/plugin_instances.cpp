@@ -142,19 +142,10 @@ AddedInstances InstanceStaging::commit()
   if (!problems_.empty())
     throw LogicError("InstanceStaging::commit() with problems");
   AddedInstances added;
-  auto move_all = [&](auto& staged_map, auto tag)
-  {
-    using T = typename decltype(tag)::type;
-    for (auto& [name, inst] : staged_map)
-    {
-      instances_.add<T>(name, std::move(inst));
-      added.instances.emplace_back(kindOf<T>(), name);
-    }
-  };
-  move_all(strategies_, std::common_type<Strategy>());
-  move_all(conditions_, std::common_type<Condition>());
-  move_all(selectors_, std::common_type<StrategySelector>());
-  move_all(estimators_, std::common_type<TaskStateEstimator>());
+  moveStaged<Strategy>(added);
+  moveStaged<Condition>(added);
+  moveStaged<StrategySelector>(added);
+  moveStaged<TaskStateEstimator>(added);
   for (const auto& name : strategies_given_nodes_)
     instances_.strategiesWithNodes().insert(name);
   added.node_ids = registered_node_ids_;

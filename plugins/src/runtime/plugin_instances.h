@@ -147,6 +147,16 @@ public:
 private:
   template <typename T>
   std::map<std::string, Instance<T>>& staged();
+  /// Moves the staged instances of kind T into the PluginInstances, noting each in `added`.
+  template <typename T>
+  void moveStaged(AddedInstances& added)
+  {
+    for (auto& [name, inst] : staged<T>())
+    {
+      instances_.add<T>(name, std::move(inst));
+      added.instances.emplace_back(kindOf<T>(), name);
+    }
+  }
 
   PluginInstances& instances_;
   const PluginCatalog& catalog_;

@@ -1,8 +1,6 @@
 #include "adaptive_bt/lockstep/lockstep_host.h"
 
 #include <chrono>
-#include <cmath>
-#include <optional>
 
 #include "adaptive_bt/lockstep/reporting_device_perception.h"
 #include "adaptive_bt/lockstep/reporting_motion_planner.h"
