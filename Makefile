@@ -17,7 +17,9 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 FUZZ_SECONDS ?= 60
 BENCH_CPU ?= 1
 
-# Every Debian package the project needs (build, tests, benchmarks, fuzzing, formatting).
+# Every Debian package the project needs (build, tests, benchmarks, fuzzing, formatting), the
+# operator's ROS tools (ros-core: rostopic, rosnode, rosservice, rosparam, rosbag, roslaunch)
+# and matplotlib for the run reports (tools/report).
 DEB_PACKAGES := \
   build-essential cmake g++ make python3 \
   catkin libroscpp-dev pluginlib-dev librostest-dev python3-rostest rosout rosbash \
@@ -29,7 +31,8 @@ DEB_PACKAGES := \
   libapriltag-dev libopencv-core-dev libopencv-imgproc-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
-  clang libclang-rt-14-dev clang-format util-linux
+  clang libclang-rt-14-dev clang-format util-linux \
+  ros-core python3-rospy python3-matplotlib
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
 
@@ -118,8 +121,7 @@ run: build
 	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml 2>/dev/null
 
 format:
-	find core plugins conditions strategies sim perception nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
-	find core plugins conditions strategies sim planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+	find core plugins conditions strategies sim perception planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)
