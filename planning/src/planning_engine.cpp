@@ -110,7 +110,8 @@ PlanningOutcome PlanningEngine::plan(const MotionPlanRequest& request, const Eig
       // collision-free solution is the goal.
       std::mt19937_64 rng(seed);
       const Eigen::VectorXd lower = limits(arm, false), upper = limits(arm, true);
-      double best_position_error_m = INFINITY;
+      // The closest solve by the IK's own error norm, to say which part of the pose failed.
+      double best_error_m = INFINITY, best_position_error_m = INFINITY, best_orientation_error_rad = INFINITY;
       std::string last_contact;
       Eigen::VectorXd goal;
       int solves = 0;
@@ -122,7 +123,14 @@ PlanningOutcome PlanningEngine::plan(const MotionPlanRequest& request, const Eig
             seed_q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
         const auto ik = arm.inverseKinematics(request.goal_tool_pose, seed_q, options_.cartesian.ik);
         ++solves;
-        best_position_error_m = std::min(best_position_error_m, ik.position_error_m);
+        const double error_m =
+            ik.position_error_m + options_.cartesian.ik.orientation_weight * ik.orientation_error_rad;
+        if (error_m < best_error_m)
+        {
+          best_error_m = error_m;
+          best_position_error_m = ik.position_error_m;
+          best_orientation_error_rad = ik.orientation_error_rad;
+        }
         if (!ik.converged)
           continue;
         last_contact = checker_->describeContact(ik.q, request.allowed_contact);
@@ -135,11 +143,15 @@ PlanningOutcome PlanningEngine::plan(const MotionPlanRequest& request, const Eig
         why.precision(3);
         const Eigen::Vector3d p = request.goal_tool_pose.translation();
         why << "the goal tool pose at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m ";
-        if (last_contact.empty())
-          why << "is unreachable: IK from " << solves << " seeds came no closer than " << best_position_error_m * 1000
-              << " mm (beyond the arm's reach or its joint limits)";
-        else
+        const double orientation_error_deg = best_orientation_error_rad * 180.0 / M_PI;
+        if (!last_contact.empty())
           why << "is reachable only in collision: " << last_contact;
+        else if (best_position_error_m <= options_.cartesian.ik.position_tolerance_m)
+          why << "cannot be taken: its position is within reach but IK from " << solves << " seeds came no closer than "
+              << orientation_error_deg << " deg to its orientation (the joint limits do not allow it there)";
+        else
+          why << "is unreachable: IK from " << solves << " seeds came no closer than " << best_position_error_m * 1000
+              << " mm and " << orientation_error_deg << " deg (beyond the arm's reach or its joint limits)";
         out.plan.message = why.str();
         out.work.ik_solves = solves;
         break;

@@ -341,6 +341,22 @@ TEST(JointPlanning, RefusesAnUnreachableToolPose)
   EXPECT_NE(out.plan.message.find("unreachable"), std::string::npos) << out.plan.message;
 }
 
+TEST(JointPlanning, AToolPoseWhoseOrientationCannotBeTakenSaysSo)
+{
+  // Within reach, upside down: IK reaches the position exactly but not the orientation within
+  // the joint limits. The reason must say so, not that the pose is beyond reach "no closer than
+  // 0 mm".
+  const auto s = scene("needle_valve");
+  PlanningEngine engine(checkerFor(s));
+  Eigen::Isometry3d upside_down = Eigen::Isometry3d::Identity();
+  upside_down.translation() = Eigen::Vector3d(0.3, 0.0, 0.4);
+  upside_down.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto out = engine.plan(motion_requests::toToolPose(upside_down), kForward, 1);
+  EXPECT_EQ(out.status, PlanningOutcome::Status::FAILED);
+  EXPECT_NE(out.plan.message.find("orientation"), std::string::npos) << out.plan.message;
+  EXPECT_EQ(out.plan.message.find("beyond the arm's reach"), std::string::npos) << out.plan.message;
+}
+
 TEST(JointPlanning, RefusesAGoalOutsideTheJointLimitsNamingTheJoint)
 {
   const auto s = scene("needle_valve");
