@@ -17,3 +17,22 @@ obstacles:
   - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [1.2, 0, 0.9]}
   # The post that holds tag 5 10 cm behind the wheel, off the wall (perception's view of it).
   - {name: tag_post, shape: box, size_m: [0.225, 0.045, 0.045], position: [1.0625, 0.20, 0.9]}
+
+# The wrist camera (SIM_PARAMS.md §1.6: the Z1's wrist RealSense; docs/perception.md). Another
+# camera is an edit here: sim/include/adaptive_bt/sim/wrist_camera_params.h lists every key.
+camera:
+  parent: link06
+  xyz: [0.175, 0, 0.05]      # the lens in link06: the mount at (0.15, 0, 0.05) + 0.025 m lens
+  rpy: [0, 0, 0]
+  width: 848
+  height: 480
+  h_fov_deg: 87
+  v_fov_deg: 58
+  rate_hz: 15
+  processing_s: 0.03
+  min_range_m: 0.105
+  noise_sigma_grey: [1, 4]
+  blur_sigma_px: [0.3, 1.0]
+  gain: [0.7, 1.2]
+  offset_grey: [-15, 15]
+  gradient: [0, 0.25]

@@ -29,3 +29,22 @@ obstacles:
   - {name: needle_valve_stem, shape: cylinder, radius_m: 0.005, length_m: 0.035, position: [0.8737, 0, 0.95], rpy: [0, 1.5708, 0]}
   - {name: needle_valve_body, shape: box, size_m: [0.03, 0.065, 0.05], position: [0.906, 0, 0.95]}
   - {name: wall, shape: box, size_m: [0.05, 1.2, 1.2], position: [0.946, 0, 0.95]}
+
+# The wrist camera (SIM_PARAMS.md §1.6: the Z1's wrist RealSense; docs/perception.md). Another
+# camera is an edit here: sim/include/adaptive_bt/sim/wrist_camera_params.h lists every key.
+camera:
+  parent: link06
+  xyz: [0.175, 0, 0.05]      # the lens in link06: the mount at (0.15, 0, 0.05) + 0.025 m lens
+  rpy: [0, 0, 0]
+  width: 848
+  height: 480
+  h_fov_deg: 87
+  v_fov_deg: 58
+  rate_hz: 15
+  processing_s: 0.03
+  min_range_m: 0.105
+  noise_sigma_grey: [1, 4]
+  blur_sigma_px: [0.3, 1.0]
+  gain: [0.7, 1.2]
+  offset_grey: [-15, 15]
+  gradient: [0, 0.25]

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "adaptive_bt/sim/scene.h"
 
@@ -39,7 +40,7 @@ std::string loadError(const std::string& name, const std::string& yaml)
 
 TEST(CameraSceneTest, WithoutACameraSectionTheSceneHasTheZ1sWristCamera)
 {
-  const sim::SceneConfig scene = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
+  const sim::SceneConfig scene = sim::loadScene(writeScene("no_camera", "seed: 3\n"));
   const sim::WristCameraParams& c = scene.camera;
   EXPECT_EQ(c.parent, "link06");
   EXPECT_EQ(c.width_px, 848);
@@ -53,6 +54,38 @@ TEST(CameraSceneTest, WithoutACameraSectionTheSceneHasTheZ1sWristCamera)
   EXPECT_NEAR(k.fy, 240.0 / std::tan(29.0 * M_PI / 180.0), 1e-9);
   EXPECT_DOUBLE_EQ(k.cx, 424.0);
   EXPECT_DOUBLE_EQ(k.cy, 240.0);
+}
+
+TEST(CameraSceneTest, EveryShippedSceneCarriesTheCameraItUses)
+{
+  // The scene file, not the code's defaults, says which camera a run uses: each shipped scene
+  // writes its whole camera section, and it is the one the scene loads.
+  for (const char* name : { "needle_valve", "globe_valve", "estop", "groceries" })
+  {
+    const std::string path = std::string(ABT_SOURCE_DIR) + "/config/scenes/" + name + ".yaml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string yaml = text.str();
+    const size_t section = yaml.find("\ncamera:\n");
+    ASSERT_NE(section, std::string::npos) << path << " has no camera: section";
+    for (const char* key :
+         { "parent:", "xyz:", "rpy:", "width:", "height:", "h_fov_deg:", "v_fov_deg:", "rate_hz:", "processing_s:",
+           "min_range_m:", "noise_sigma_grey:", "blur_sigma_px:", "gain:", "offset_grey:", "gradient:" })
+      EXPECT_NE(yaml.find(std::string("  ") + key, section), std::string::npos) << path << ": camera lacks " << key;
+    // The section is read: changing its width changes the loaded camera.
+    std::string edited = yaml;
+    edited.replace(edited.find("  width: 848", section), 12, "  width: 640");
+    // (Beside a link to the devices, which the scene names relative to its own directory.)
+    const fs::path dir = fs::temp_directory_path() / "abt_camera_scene_test_shipped";
+    fs::create_directories(dir / "scenes");
+    if (!fs::exists(fs::symlink_status(dir / "devices")))
+      fs::create_directory_symlink(fs::path(ABT_SOURCE_DIR) / "config/devices", dir / "devices");
+    const fs::path edited_path = dir / "scenes" / (std::string(name) + ".yaml");
+    std::ofstream(edited_path) << edited;
+    EXPECT_EQ(sim::loadScene(edited_path.string()).camera.width_px, 640) << path;
+    EXPECT_EQ(sim::loadScene(path).camera.width_px, 848) << path;
+  }
 }
 
 TEST(CameraSceneTest, ACameraSectionMakesAnotherCamera)
