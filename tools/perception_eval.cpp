@@ -20,6 +20,7 @@
 // binary PGM) to look at. Exit status 0, or 2 for bad arguments or an unwritable file.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -42,9 +43,11 @@ using namespace adaptive_bt;
 namespace
 {
 const char* const kUsage =
-    "usage: perception_eval [--n N] [--seed S] [--verbose] [--save-view K FILE.pgm]\n"
+    "usage: perception_eval [--n N] [--seed S] [--by-distance] [--verbose] [--save-view K FILE.pgm]\n"
     "Renders N random views of the shipped valves (default 200, seed 1) and prints the tag\n"
-    "position error (95th percentile, near and far), the handle angle error and the detection rate.\n";
+    "position error (95th percentile, near and far), the handle angle error and the detection rate.\n"
+    "--by-distance adds each figure for the near (0.3-0.5 m) and far (0.5-0.7 m) views, the device\n"
+    "axis error and the number of detections of an id the view's device does not have.\n";
 
 double percentile95(std::vector<double> v)
 {
@@ -137,7 +140,7 @@ int main(int argc, char** argv)
 {
   int n = 200;
   uint64_t seed = 1;
-  bool verbose = false;
+  bool verbose = false, by_distance = false;
   int save_view = -1;
   std::string save_path;
   for (int i = 1; i < argc; ++i)
@@ -158,6 +161,8 @@ int main(int argc, char** argv)
         n = std::stoi(value("--n"));
       else if (arg == "--seed")
         seed = std::stoull(value("--seed"));
+      else if (arg == "--by-distance")
+        by_distance = true;
       else if (arg == "--verbose")
         verbose = true;
       else if (arg == "--save-view")
@@ -204,6 +209,9 @@ int main(int argc, char** argv)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> err_near_mm, err_far_mm, angle_err_deg;
   int tags_in_view = 0, tags_detected = 0, handles_in_view = 0, handles_missed = 0, false_ids = 0;
+  // The same per band, [0] near and [1] far: the targets hold at both distances.
+  std::array<std::vector<double>, 2> angle_err_deg_by_band, axis_err_deg_by_band;
+  std::array<int, 2> tags_in_view_by_band {}, tags_detected_by_band {};
   for (int view = 0; view < n; ++view)
   {
     Bench& b = benches[size_t(view % 2)];
@@ -265,8 +273,12 @@ int main(int argc, char** argv)
           match = &seen;
       const bool in_view = tagInView(tag, d, snapshot.world_T_camera, k);
       tags_in_view += in_view ? 1 : 0;
+      tags_in_view_by_band[near ? 0 : 1] += in_view ? 1 : 0;
       if (in_view && match)
+      {
         ++tags_detected;
+        ++tags_detected_by_band[near ? 0 : 1];
+      }
       if (verbose && in_view && !match)
         std::fprintf(stderr, "view %d (%s, %.2f m, %.0f deg off axis): tag %d in view, not detected\n", view,
                      d.name.c_str(), distance, off_axis * 180 / M_PI, tag.id);
@@ -292,6 +304,11 @@ int main(int argc, char** argv)
                                  : 0.5 * sym * 180.0 / M_PI;
       handles_missed += obs.handle_symmetry_rad > 0.0 ? 0 : 1;
       angle_err_deg.push_back(err_deg);
+      angle_err_deg_by_band[near ? 0 : 1].push_back(err_deg);
+      // The device's axis (its +z, along which the strategies approach) as perceived.
+      const Eigen::Vector3d true_axis = (camera_T_world * d.world_T_device).linear().col(2);
+      const double axis_cos = std::clamp(obs.pose_base.linear().col(2).dot(true_axis), -1.0, 1.0);
+      axis_err_deg_by_band[near ? 0 : 1].push_back(std::acos(axis_cos) * 180.0 / M_PI);
       if (verbose && err_deg > 3.0)
         std::fprintf(stderr, "view %d (%s, %.2f m, %.0f deg off axis): handle error %.1f deg; %s\n", view,
                      d.name.c_str(), distance, off_axis * 180 / M_PI, err_deg, obs.message.c_str());
@@ -301,6 +318,19 @@ int main(int argc, char** argv)
   std::printf("tag_pos_err_mm_p95_far %.2f\n", percentile95(err_far_mm));
   std::printf("handle_angle_err_deg_p95 %.2f\n", percentile95(angle_err_deg));
   std::printf("detection_rate %.4f\n", tags_in_view > 0 ? double(tags_detected) / tags_in_view : std::nan(""));
+  if (by_distance)
+    for (int band = 0; band < 2; ++band)
+    {
+      const char* suffix = band == 0 ? "near" : "far";
+      std::printf("handle_angle_err_deg_p95_%s %.2f\n", suffix, percentile95(angle_err_deg_by_band[size_t(band)]));
+      std::printf("detection_rate_%s %.4f\n", suffix,
+                  tags_in_view_by_band[size_t(band)] > 0
+                      ? double(tags_detected_by_band[size_t(band)]) / tags_in_view_by_band[size_t(band)]
+                      : std::nan(""));
+      std::printf("device_axis_err_deg_p95_%s %.2f\n", suffix, percentile95(axis_err_deg_by_band[size_t(band)]));
+    }
+  if (by_distance)
+    std::printf("false_id_detections %d\n", false_ids);
   if (verbose)
     std::fprintf(stderr,
                  "views %d; tags in view %d, detected %d; tag errors near %zu, far %zu; handles in view with the "

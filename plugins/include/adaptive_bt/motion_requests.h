@@ -62,7 +62,7 @@ inline Eigen::Isometry3d preGraspPose(const Eigen::Isometry3d& grasp_pose, doubl
 
 /// Tool poses turning `tool_pose` by `angle_rad` about the axis through `axis_point_base` along
 /// `axis_base` (right-handed), at most `step_rad` apart, so that the straight lines between them
-/// stay within r·(1 − cos(step/2)) of the circle (0.03 mm at r = 27.5 mm and 3°). The first
+/// stay within r·(1 − cos(step/2)) of the circle (0.009 mm at r = 27.5 mm and a 3° step). The first
 /// pose is one step on; the last is the full turn.
 inline std::vector<Eigen::Isometry3d> twistWaypoints(const Eigen::Isometry3d& tool_pose,
                                                      const Eigen::Vector3d& axis_point_base,

@@ -38,8 +38,8 @@ struct DeviceObservation
   /// The handle's symmetry: π for a T-bar, 2π/N for a wheel of N spokes, 0 when the angle
   /// was not measured (no handle, or the handle was not in view).
   double handle_symmetry_rad = 0.0;
-  /// 0–1: how far to trust it (from the tags' decision margins and pose errors, and the
-  /// angle match's score). A consumer decides its own threshold.
+  /// 0–1: how far to trust it (the best tag's decision margin against a full-confidence margin,
+  /// times the angle match's score when an angle was measured). A consumer decides its threshold.
   double quality = 0.0;
   std::vector<TagObservation> tags;  ///< the device's tags used
   std::string message;               ///< why not found, or what was doubtful
