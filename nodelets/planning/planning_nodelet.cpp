@@ -39,8 +39,8 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adaptive_bt/PlanMotionAction.h"
-#include "adaptive_bt/lockstep/planner_failure_fault.h"
 #include "adaptive_bt/nodelets/ros_conversions.h"
+#include "adaptive_bt/planning/planner_failure_fault.h"
 #include "adaptive_bt/planning/planning_engine.h"
 #include "adaptive_bt/planning/robot_geometry.h"
 #include "adaptive_bt/planning/scene_geometry.h"
@@ -189,7 +189,7 @@ private:
     // The fault fails a plan requested or due while it is active, as in lockstep.
     if (fault_at_request || sim::faultActiveAt(faults_, sim::Fault::Type::PLANNER_FAILURE, ros::Time::now().toSec()))
     {
-      const MotionPlan failed = lockstep::failedByPlannerFault(outcome.plan);
+      const MotionPlan failed = planning::failedByPlannerFault(outcome.plan);
       abort(failed, failed.message);
       return;
     }

@@ -44,6 +44,7 @@ forbid "the loader stands on the API" "$SHIPPED|adaptive_bt/(sim|lockstep)/" plu
 forbid "perception is ROS-free and knows no simulator, runtime or plugin" "$ROS|$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|runtime|core|experience)/" perception
 forbid "the wrist camera is ROS-free, below the lockstep host and the runtime" "$ROS|$SHIPPED|adaptive_bt/(lockstep|runtime|core|experience)/" sim/camera
 forbid "the device nodelets (hardware, perception, planning, their clients) include no runtime, no shipped plugin, no OpenCV or apriltag" "$SHIPPED|$HEAVY|adaptive_bt/runtime/|adaptive_bt/adaptive_runtime\.h" nodelets/hardware nodelets/perception nodelets/planning nodelets/clients
+forbid "the perception and planning nodelets need no lockstep host" "adaptive_bt/lockstep/" nodelets/perception nodelets/planning
 forbid "the executor nodelet includes no OpenCV or apriltag" "$HEAVY" nodelets/executor
 forbid "the ROS robot interfaces stand on the API, ROS and the planner's request check alone" "$SHIPPED|adaptive_bt/(sim|sim_camera|lockstep|runtime|perception|core|experience)/" nodelets/clients
 # Of the planning library, the ROS clients include the request check alone (no collision model).

@@ -31,6 +31,7 @@ std::string ReportingMotionPlanner::request(const MotionPlanRequest& request)
 {
   const std::string why = inner_->request(request);
   kind_ = request.kind;
+  speed_factor_ = request.speed_factor;
   reported_ = !why.empty();
   return why;
 }
@@ -59,8 +60,10 @@ void ReportingMotionPlanner::reportOnce() const
   char line[256];
   if (s == State::SUCCEEDED)
     std::snprintf(line, sizeof line,
-                  "plan %s: %zu waypoints, %.3f rad, %.2f s to move (planning %.3f s, %d iterations)", kindName(kind_),
-                  p.positions.size(), p.path_length_rad, p.duration_s, p.planning_time_s, p.iterations);
+                  "plan %s: %zu waypoints, %.3f rad, %.2f s to move at speed factor %.2f (planning %.3f s, %d "
+                  "iterations)",
+                  kindName(kind_), p.positions.size(), p.path_length_rad, p.duration_s, speed_factor_,
+                  p.planning_time_s, p.iterations);
   else
     std::snprintf(line, sizeof line, "plan %s %s: %s", kindName(kind_), toStr(s), p.message.c_str());
   report_(line);

@@ -1,6 +1,6 @@
 #include "adaptive_bt/lockstep/sim_motion_planner.h"
 
-#include "adaptive_bt/lockstep/planner_failure_fault.h"
+#include "adaptive_bt/planning/planner_failure_fault.h"
 #include "adaptive_bt/planning/robot_geometry.h"
 #include "adaptive_bt/planning/scene_geometry.h"
 
@@ -39,7 +39,7 @@ void SimMotionPlanner::settle() const
   result_ = pending_.plan;
   if (fault_at_request_ || sim_->plannerFailure())
   {
-    result_ = failedByPlannerFault(pending_.plan);
+    result_ = planning::failedByPlannerFault(pending_.plan);
     state_ = State::FAILED;
     return;
   }

@@ -28,6 +28,7 @@ private:
   std::shared_ptr<MotionPlanner> inner_;
   std::function<void(const std::string&)> report_;
   MotionPlanRequest::Kind kind_ = MotionPlanRequest::Kind::TO_JOINTS;
+  double speed_factor_ = 1.0;
   mutable bool reported_ = true;
 };
 

@@ -2,11 +2,12 @@
 
 #include "adaptive_bt/motion_planner.h"
 
-namespace adaptive_bt::lockstep
+namespace adaptive_bt::planning
 {
 /// What the scene's planner-failure fault makes of a plan that was requested or due while it
 /// was active: a failure that keeps what planning cost. One definition for lockstep
-/// (SimMotionPlanner) and the planning nodelet, so the two fail alike.
+/// (SimMotionPlanner) and the planning nodelet, so the two fail alike. Header-only: it needs no
+/// OMPL or FCL, and the nodelet needs nothing of the lockstep host.
 inline MotionPlan failedByPlannerFault(const MotionPlan& planned)
 {
   MotionPlan failed;
@@ -16,4 +17,4 @@ inline MotionPlan failedByPlannerFault(const MotionPlan& planned)
   return failed;
 }
 
-}  // namespace adaptive_bt::lockstep
+}  // namespace adaptive_bt::planning
