@@ -9,6 +9,7 @@
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/lockstep/motion_state.h"
 #include "adaptive_bt/lockstep/sim_clock.h"
+#include "adaptive_bt/lockstep/sim_device_state_source.h"
 #include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/sim/scene.h"
 
@@ -82,6 +83,100 @@ TEST(LockstepHost, TheValveRotationIsMeasuredThroughTheGraspedWrist)
   }
   EXPECT_NEAR(device.latest().rotation_rad, released, 1e-9);
   EXPECT_NEAR(sim.valve("needle_valve").angle() - angle_at_grasp, turned, 1e-6);
+}
+
+TEST(LockstepHost, TheButtonsStrokeIsMeasuredFromTheToolAlongItsAxis)
+{
+  // An e-stop facing the tool 5 mm ahead; the tool pushes 12 mm along its x, past the latch
+  // (5.5 mm) onto the end stop (10 mm), then backs off.
+  sim::SceneConfig s;
+  s.sensors.position_noise_rad = 2e-4;
+  const Eigen::Isometry3d tool = sim::Simulator(s).plannedToolPoseWorld();
+  sim::EStopSpec spec;
+  spec.params.name = "estop";
+  spec.axis_out_world = -tool.linear().col(0);
+  spec.cap_world = tool.translation() + 0.005 * tool.linear().col(0);
+  s.estops.push_back(spec);
+  auto sim = std::make_shared<sim::Simulator>(s);
+  lockstep::SimDeviceStateSource device(sim, "estop");
+  EXPECT_DOUBLE_EQ(device.latest().stroke_m, 0.0);
+  EXPECT_FALSE(device.latest().engaged);
+
+  Eigen::Isometry3d target = sim->armBaseWorld().inverse() * tool;
+  const Eigen::VectorXd q_start = sim->q();
+  target.translate(Eigen::Vector3d(0.0125, 0, 0));
+  const auto ik = sim->arm().inverseKinematics(target, sim->q());
+  ASSERT_TRUE(ik.converged);
+  ASSERT_EQ(sim->startTrajectory({ { ik.q, 2.0 } }), "");
+  double largest_difference_m = 0.0, largest_stroke_m = 0.0;
+  int differing = 0;
+  for (int i = 0; i < 1250; ++i)
+  {
+    sim->step();
+    const DeviceReading d = device.latest();
+    const double truth = sim->estop("estop").stroke();
+    largest_difference_m = std::max(largest_difference_m, std::fabs(d.stroke_m - truth));
+    largest_stroke_m = std::max(largest_stroke_m, d.stroke_m);
+    differing += d.stroke_m != truth ? 1 : 0;
+  }
+  // It follows the head within the joint noise's lever (2e-4 rad at about 0.6 m: 0.12 mm, a
+  // few of them), and is its own measurement, not the simulator's number.
+  EXPECT_GT(largest_stroke_m, spec.params.latch_at_m);
+  EXPECT_LT(largest_difference_m, 0.6e-3);
+  EXPECT_GT(differing, 100);
+  EXPECT_TRUE(device.latest().engaged);
+  EXPECT_TRUE(sim->estop("estop").isLatched());
+
+  // Backed off: the latched head stays down at the latch, and the reading says so.
+  ASSERT_EQ(sim->startTrajectory({ { q_start, 2.0 } }), "");
+  for (int i = 0; i < 1250; ++i)
+  {
+    sim->step();
+    device.latest();
+  }
+  EXPECT_TRUE(device.latest().engaged);
+  EXPECT_NEAR(device.latest().stroke_m, spec.params.latch_at_m, 1e-9);
+  EXPECT_NEAR(sim->estop("estop").stroke(), spec.params.latch_at_m, 1e-9);
+}
+
+TEST(ButtonStrokeTracker, ALatchedHeadReleasesOnlyWhenTheHeldHeadIsTwistedByTheResetAngle)
+{
+  proprioception::ButtonGeometry g;  // cap at the origin, +z out, latch 5.5 mm, reset 60°
+  proprioception::ButtonStrokeTracker button(g, false);
+  auto toolAt = [](double z_m, double twist_rad)
+  {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(0.003, 0.0, z_m);
+    t.linear() = Eigen::AngleAxisd(twist_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return t;
+  };
+  button.update(toolAt(0.01, 0.0), false);  // above the cap: not touching
+  EXPECT_DOUBLE_EQ(button.strokeM(), 0.0);
+  button.update(toolAt(-0.004, 0.0), false);
+  EXPECT_NEAR(button.strokeM(), 0.004, 1e-12);
+  EXPECT_FALSE(button.latched());
+  button.update(toolAt(-0.006, 0.0), false);
+  EXPECT_TRUE(button.latched());
+  button.update(toolAt(0.02, 0.0), false);  // lifted off: the head stays at the latch
+  EXPECT_NEAR(button.strokeM(), g.latch_at_m, 1e-12);
+  // Twisting without holding does nothing; holding, 50° does not release, 61° does.
+  button.update(toolAt(-0.0055, 0.0), false);
+  button.update(toolAt(-0.0055, 1.2), false);
+  EXPECT_TRUE(button.latched());
+  button.update(toolAt(-0.0055, 1.2), true);
+  for (int deg = 0; deg <= 50; deg += 5)
+    button.update(toolAt(-0.0055, 1.2 + deg * M_PI / 180), true);
+  EXPECT_TRUE(button.latched());
+  EXPECT_NEAR(button.twistRad(), 50 * M_PI / 180, 1e-9);
+  button.update(toolAt(-0.0055, 1.2 + 61 * M_PI / 180), true);
+  EXPECT_FALSE(button.latched());
+  button.update(toolAt(0.02, 0.0), false);
+  EXPECT_DOUBLE_EQ(button.strokeM(), 0.0);
+  // Off to the side of the head, below the cap: not pressing it.
+  Eigen::Isometry3d beside = toolAt(-0.008, 0.0);
+  beside.translation().x() = 0.03;
+  button.update(beside, false);
+  EXPECT_FALSE(button.latched());
 }
 
 TEST(LockstepHost, PicksTheDeviceItIsToldOrTheFirstOne)

@@ -19,10 +19,20 @@ SimDeviceStateSource::SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, 
     }
   }
   bool is_estop = false;
-  for (const auto& e : sim_->config().estops)
+  for (size_t i = 0; i < sim_->config().estops.size(); ++i)
   {
+    const sim::EStopSpec& e = sim_->config().estops[i];
     known += (known.empty() ? "" : ", ") + e.params.name;
-    is_estop = is_estop || e.params.name == device_;
+    if (e.params.name == device_ && !is_estop)
+    {
+      is_estop = true;
+      estop_index_ = i;
+      proprioception::ButtonGeometry g;
+      g.head_radius_m = e.params.head_dia_m / 2.0;
+      g.latch_at_m = e.params.latch_at_m;
+      g.reset_angle_rad = e.params.reset_angle_rad;
+      button_ = std::make_unique<proprioception::ButtonStrokeTracker>(g, e.latched);
+    }
   }
   if (!is_valve_ && !is_estop)
     throw std::invalid_argument("the scene has no valve or e-stop named '" + device_ + "'" +
@@ -64,11 +74,29 @@ DeviceReading SimDeviceStateSource::latest() const
   }
   else
   {
-    const sim::EStop& e = sim_->estop(device_);
-    d.stroke_m = e.stroke();
-    d.engaged = e.isLatched();
+    trackButton();
+    d.stroke_m = button_->strokeM();
+    d.engaged = button_->latched();
   }
   return d;
+}
+
+void SimDeviceStateSource::trackButton() const
+{
+  const sim::Simulator::JointReading& r = sim_->reading();
+  if (r.stamp_s == button_stamp_s_)
+    return;
+  button_stamp_s_ = r.stamp_s;
+  const Eigen::Index dof = Eigen::Index(sim_->arm().dof());
+  const Eigen::Isometry3d tool_base = sim_->arm().toolPose(r.position_rad.head(dof));
+  // Where the button is, in the arm's base frame now (the scene places it in the world).
+  const sim::EStopSpec& spec = sim_->config().estops[estop_index_];
+  const Eigen::Isometry3d base_world = sim_->armBaseWorld().inverse();
+  proprioception::ButtonGeometry g = button_->geometry();
+  g.cap_base = base_world * spec.cap_world;
+  g.axis_out_base = base_world.linear() * spec.axis_out_world;
+  button_->setPlacement(g.cap_base, g.axis_out_base);
+  button_->update(tool_base, sim_->graspKind() != sim::Simulator::GraspKind::NONE);
 }
 
 }  // namespace adaptive_bt::lockstep

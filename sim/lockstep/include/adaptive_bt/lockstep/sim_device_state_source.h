@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "adaptive_bt/proprioception/button_stroke_tracker.h"
 #include "adaptive_bt/robot_resources.h"
 #include "adaptive_bt/sim/simulator.h"
 
@@ -15,8 +16,11 @@ namespace adaptive_bt::lockstep
 /// axis between two joint-state readings — forward kinematics of the *measured* joint angles,
 /// noise included — is the handle's; while it does not, the reading stays where it was (a
 /// camera can tell the handle's angle only modulo its symmetry, so it cannot unwrap it). The
-/// simulator's own valve angle is never read. An e-stop's stroke and latch still come from the
-/// simulator (issue 10 measures them from the end-effector along the button's axis).
+/// simulator's own valve angle is never read. An e-stop's stroke and latch are measured from
+/// the tool's position along the button's axis (proprioception::ButtonStrokeTracker, on the
+/// same forward kinematics of the measured joints): the simulator's own stroke and latch are
+/// never read; the latch the button starts with is the scene's (what the robot is told).
+/// "Holding" is the gripper's own report that it holds something (SimGripper::isGrasping).
 ///
 /// Throws std::invalid_argument naming the device and the scene's valves and e-stops when the
 /// scene has neither of that name.
@@ -28,6 +32,7 @@ public:
 
 private:
   void trackValve() const;
+  void trackButton() const;
 
   std::shared_ptr<sim::Simulator> sim_;
   std::string device_;
@@ -38,6 +43,11 @@ private:
   mutable bool holding_ = false;
   mutable Eigen::Quaterniond last_tool_ = Eigen::Quaterniond::Identity();
   mutable double rotation_rad_ = 0.0;
+  // The button tracking (its geometry in the base frame is set from the scene at each reading:
+  // the base may have walked).
+  size_t estop_index_ = 0;
+  mutable std::unique_ptr<proprioception::ButtonStrokeTracker> button_;
+  mutable double button_stamp_s_ = -1.0;
 };
 
 }  // namespace adaptive_bt::lockstep
