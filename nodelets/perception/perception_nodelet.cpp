@@ -183,6 +183,10 @@ private:
                     (capture.response.message.empty() ? std::string(" is not there") : ": " + capture.response.message);
       return true;
     }
+    // Each blocking step (the capture call, the image, the transform) is bounded; a cancel
+    // that came during one is answered right after it.
+    if (stopRequested())
+      return false;
     feedback("waiting for an image");
     sensor_msgs::ImageConstPtr image;
     sensor_msgs::CameraInfoConstPtr info;
@@ -221,6 +225,8 @@ private:
                     std::to_string(stamp_s) + " s: " + ex.what();
       return true;
     }
+    if (stopRequested())
+      return false;
     perception::GrayImage gray;
     if (auto why = grayFromImage(image, gray); !why.empty())
     {
@@ -231,6 +237,12 @@ private:
                                sim::faultActiveAt(faults_, sim::Fault::Type::WRONG_DETECTION, stamp_s));
     broadcastTags(obs, image->header);
     return true;
+  }
+
+  bool stopRequested()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return shutting_down_ || !ros::ok() || server_->isPreemptRequested();
   }
 
   /// Waits for an image exposed at or after `requested`, and its camera_info. False when
