@@ -90,7 +90,8 @@ add_library(adaptive_bt_sim
   sim/src/scene.cpp
   sim/src/simulator.cpp
   sim/src/trajectory_executor.cpp
-  sim/src/valve.cpp)
+  sim/src/valve.cpp
+  sim/src/wrist_valve_tracker.cpp)
 target_include_directories(adaptive_bt_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(adaptive_bt_sim PUBLIC Eigen3::Eigen PRIVATE ${YAML_CPP_LIBRARIES})
 
@@ -297,15 +298,17 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     nodelets/executor/resources/ros_clock.cpp
     nodelets/executor/resources/ros_gripper_control.cpp
     nodelets/executor/resources/ros_joint_state_source.cpp
-    nodelets/executor/resources/tf_device_state_source.cpp)
+    nodelets/executor/resources/tf_device_state_source.cpp
+    nodelets/executor/resources/wrist_device_state_source.cpp)
   target_include_directories(adaptive_bt_executor_ros
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor/include>
     PRIVATE ${CATKIN_DEVEL_PREFIX}/include ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
   target_link_libraries(adaptive_bt_executor_ros PUBLIC adaptive_bt_executor adaptive_bt_plugin_loader adaptive_bt_sim
-    ${catkin_LIBRARIES} PRIVATE adaptive_bt_experience)
+    adaptive_bt_ros_clients ${catkin_LIBRARIES} PRIVATE adaptive_bt_experience)
   add_dependencies(adaptive_bt_executor_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
   add_library(adaptive_bt_executor_nodelets nodelets/executor/executor_nodelet.cpp
-    nodelets/executor/tf_device_state_provider.cpp)
+    nodelets/executor/tf_device_state_provider.cpp
+    nodelets/executor/wrist_device_state_provider.cpp)
   target_include_directories(adaptive_bt_executor_nodelets PRIVATE ${CATKIN_DEVEL_PREFIX}/include
     ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
   target_link_libraries(adaptive_bt_executor_nodelets adaptive_bt_executor_ros)
@@ -503,6 +506,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     # The perception and planning nodelets' messages, without a master.
     abt_add_unit_test(ros_conversions_test test/unit/ros_conversions_test.cpp)
     target_link_libraries(ros_conversions_test adaptive_bt_ros_clients)
+    # The valve's rotation under ROS from the grasped wrist, fed joint-state messages.
+    abt_add_unit_test(wrist_device_state_source_test test/unit/wrist_device_state_source_test.cpp)
+    target_include_directories(wrist_device_state_source_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+    target_link_libraries(wrist_device_state_source_test adaptive_bt_executor_ros adaptive_bt_lockstep)
     abt_add_unit_test(camera_messages_test test/unit/camera_messages_test.cpp)
     target_include_directories(camera_messages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/perception)
     target_link_libraries(camera_messages_test adaptive_bt_perception ${catkin_LIBRARIES})
@@ -553,6 +560,13 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
         ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
     endforeach()
+    # `make run` in CI, shortened (tools/run_demo.sh at three times real time, a fresh
+    # experience store): fails on FAILURE, a missing summary line or a process left behind.
+    add_test(NAME run_demo_ci_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/run_demo_ci_test.sh
+      ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR} --rtf 3 --port 11511 --fresh-experience
+      --experience ${CMAKE_BINARY_DIR}/ros_home/run_demo_ci.db --task-timeout 240)
+    set_tests_properties(run_demo_ci_test PROPERTIES TIMEOUT 420
+      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
     # The integrator's plugins, the bad starts and ScriptedHardware need the test plugin package.
     foreach(ex_case plugins fault)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES

@@ -1,5 +1,5 @@
 # adaptive_bt — one-command set-up, build and test on Debian 12.
-#   make run    set up, build, run the demo
+#   make run    set up, build, run the demo (through roslaunch; make run-lockstep: without ROS)
 #   make test   set up, build, run every test (ctest)
 # See README.md for the other targets.
 
@@ -36,7 +36,7 @@ DEB_PACKAGES := \
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
 
-.PHONY: all setup build test test-asan bench fuzz run format clean
+.PHONY: all setup build test test-asan bench fuzz run run-lockstep format clean
 
 all: build
 
@@ -112,7 +112,16 @@ fuzz: $(SETUP_STAMP)
 	$(FUZZ_DIR)/fuzz/fuzz_adaptive_task -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 \
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/ -dict=test/fuzz/adaptive.dict $(FUZZ_DIR)/corpus/adaptive test/fuzz/adaptive_task_corpus
 
+# The demo through roslaunch (tools/run_demo.sh): its own master on port 11411 (or the next free
+# one), launch/needle_valve_tighten.launch at twice real time, the goal with run_task, a summary.
 run: build
+	@echo "== adaptive_bt demo on the simulated robot under ROS, in one nodelet manager: the Z1 perceives the"
+	@echo "== needle valve, plans its grasp, and an adaptive task tightens it from an unknown tightness with two"
+	@echo "== wrist strategies (launch/needle_valve_tighten.launch). The same in lockstep: make run-lockstep."
+	tools/run_demo.sh --build $(BUILD_DIR)
+
+# The same task in lockstep simulation, without ROS (build/bin/sim_demo), and the engine alone.
+run-lockstep: build
 	@echo "== adaptive_bt demo, in lockstep simulation: the Z1 grasps the needle valve head-on and an adaptive"
 	@echo "== task tightens it from an unknown tightness with two wrist strategies (trees/tasks/needle_valve_tighten_wrist.xml)."
 	@echo "== The paper's full task set arrives with the next milestones; docs/sim.md says what is simulated."

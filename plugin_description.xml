@@ -69,5 +69,8 @@
   <class name="adaptive_bt/TfDeviceStateProvider" type="adaptive_bt::nodelets::TfDeviceStateProvider" base_class_type="adaptive_bt::ResourceProvider">
     <description>A valve's handle angle from the hardware nodelet's tf frame, as the executor's DeviceStateSource.</description>
   </class>
+  <class name="adaptive_bt/WristDeviceStateProvider" type="adaptive_bt::nodelets::WristDeviceStateProvider" base_class_type="adaptive_bt::ResourceProvider">
+    <description>A valve's unwrapped rotation measured through the grasped wrist (joint states and the gripper), as the executor's DeviceStateSource.</description>
+  </class>
 </library>
 </class_libraries>

@@ -3,16 +3,20 @@
        and base actions and the wrist camera on request, on the simulated time it publishes;
        with the perception and planning nodelets on the same scene (perceive_device,
        plan_motion) unless perception_planning:=false.
-         roslaunch adaptive_bt sim_hardware.launch scene:=/abs/path/scene.yaml rtf:=1.0 -->
+         roslaunch adaptive_bt sim_hardware.launch scene:=/abs/path/scene.yaml rtf:=1.0
+       hardware:=pkg/Driver use_sim_time:=false runs a user's Hardware plugin on wall time instead
+       (launch/bringup.launch sim:=false). -->
   <arg name="scene" default="$(find adaptive_bt)/config/scenes/needle_valve.yaml"/>
   <arg name="rtf" default="1.0"/>
   <arg name="manager" default="adaptive_bt_manager"/>
   <arg name="perception_planning" default="true"/>
-  <param name="/use_sim_time" value="true"/>
+  <arg name="hardware" default="adaptive_bt/SimHardware"/>
+  <arg name="use_sim_time" default="true"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="hardware" output="screen"
         args="load adaptive_bt/HardwareNodelet $(arg manager) --no-bond">
-    <param name="hardware" value="adaptive_bt/SimHardware"/>
+    <param name="hardware" value="$(arg hardware)"/>
     <param name="scene" value="$(arg scene)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
     <param name="heartbeat_timeout_s" value="0.5"/>

@@ -12,6 +12,8 @@
 #include "adaptive_bt/TreeState.h"
 #include "adaptive_bt/condition.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/nodelets/ros_device_perception.h"
+#include "adaptive_bt/nodelets/ros_motion_planner.h"
 #include "adaptive_bt/sim/arm_model.h"
 #include "adaptive_bt/strategy.h"
 #include "adaptive_bt/strategy_selector.h"
@@ -134,8 +136,18 @@ void ExecutorHost::createResources()
   resources_->add<GripperControl>(gripper_);
   resources_->add<BaseMotion>(base_);
   resources_->add<EffortSnapshots>(std::make_shared<EffortSnapshots>());
-  // Perception and planning: their ROS clients (RosDevicePerception, RosMotionPlanner) arrive as
-  // resource providers named in ~resource_providers, like an integrator's; see docs/executor.md.
+  // Perception and planning: the nodelets' clients. Their actionlib clients are created only
+  // once ROS time is valid (connect(), from the readiness timer, or a strategy's first request).
+  if (!params_.perception_action.empty())
+  {
+    perception_ = std::make_shared<RosDevicePerception>(nh_, params_.perception_action);
+    resources_->add<DevicePerception>(perception_);
+  }
+  if (!params_.planning_action.empty())
+  {
+    planner_ = std::make_shared<RosMotionPlanner>(nh_, params_.planning_action);
+    resources_->add<MotionPlanner>(planner_);
+  }
 }
 
 void ExecutorHost::createProviders()
@@ -281,12 +293,25 @@ void ExecutorHost::readinessCb()
     missing.push_back(base_->actionName());
   if (!joint_states_->message())
     missing.push_back("a joint state on " + nh_.resolveName(params_.joint_states_topic));
+  // Perception and planning are connected here too, but waited for only when asked: a tree
+  // without them needs no nodelet; one that asks too early gets a "not connected" failure.
+  if (perception_ && (!perception_->connect() || !perception_->isServerConnected()) &&
+      params_.wait_for_perception_planning)
+    missing.push_back(perception_->actionName());
+  if (planner_ && (!planner_->connect() || !planner_->isServerConnected()) && params_.wait_for_perception_planning)
+    missing.push_back(planner_->actionName());
   if (missing.empty())
   {
     server_->start();
     server_started_ = true;
     readiness_timer_.stop();
-    ROS_INFO("executor '%s': ready; goals on %s", name_.c_str(), pnh_.resolveName("run_task").c_str());
+    const auto connection = [](const auto& client)
+    {
+      return !client ? std::string("none")
+                     : client->actionName() + (client->isServerConnected() ? "" : " (not connected yet)");
+    };
+    ROS_INFO("executor '%s': ready; goals on %s; perception %s, planning %s", name_.c_str(),
+             pnh_.resolveName("run_task").c_str(), connection(perception_).c_str(), connection(planner_).c_str());
     return;
   }
   const ros::SteadyTime now = ros::SteadyTime::now();

@@ -29,6 +29,8 @@ namespace adaptive_bt::nodelets
 {
 class RosArmMotion;
 class RosBaseMotion;
+class RosDevicePerception;
+class RosMotionPlanner;
 class RosGripperControl;
 class RosJointStateSource;
 
@@ -45,7 +47,8 @@ class RosJointStateSource;
 /// period. A latched hardware fault (`hardware/fault`) aborts the running goal at once (the
 /// hardware has stopped and refuses goals, so no recovery can move) and refuses new goals
 /// until it clears. `~run_task` starts once the arm, gripper and base actions are connected
-/// and a joint state has arrived.
+/// and a joint state has arrived (and perception and planning, with
+/// ~wait_for_perception_planning).
 ///
 /// start() throws std::runtime_error with one message naming what is wrong and where (a
 /// parameter, a plugin, the tree's file and line); the caller logs it and stays up.
@@ -98,6 +101,8 @@ private:
   std::shared_ptr<RosArmMotion> arm_;
   std::shared_ptr<RosGripperControl> gripper_;
   std::shared_ptr<RosBaseMotion> base_;
+  std::shared_ptr<RosDevicePerception> perception_;  // null when ~perception_action is ""
+  std::shared_ptr<RosMotionPlanner> planner_;        // null when ~planning_action is ""
   std::shared_ptr<PluginCatalog> catalog_;
   std::shared_ptr<AdaptiveRuntime> runtime_;
   std::shared_ptr<NodeFactory> factory_;

@@ -214,6 +214,13 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
     if (value->empty())
       fail(name, "is empty; expected a name");
   }
+  readString(pnh, "perception_action", p.perception_action);
+  readString(pnh, "planning_action", p.planning_action);
+  readBool(pnh, "wait_for_perception_planning", p.wait_for_perception_planning);
+  if (p.wait_for_perception_planning && (p.perception_action.empty() || p.planning_action.empty()))
+    fail("wait_for_perception_planning",
+         "is true while ~perception_action or ~planning_action is empty; expected "
+         "both actions named to wait for them");
   return p;
 }
 

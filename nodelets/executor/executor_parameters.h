@@ -36,6 +36,12 @@ struct ExecutorParameters
   std::string heartbeat_topic = "heartbeat";
   std::string fault_topic = "hardware/fault";
   std::string gripper_joint = "jointGripper";
+  // Where perception and planning are (resolved in the executor's namespace); "" provides no
+  // DevicePerception / MotionPlanner.
+  std::string perception_action = "perceive_device";
+  std::string planning_action = "plan_motion";
+  /// ~wait_for_perception_planning: take goals only once both servers are connected.
+  bool wait_for_perception_planning = false;
 };
 
 /// Reads ~… of `private_handle`; throws std::runtime_error "parameter ~NAME: what is wrong;

@@ -1,7 +1,9 @@
-// The executor in one manager with the simulated hardware: a real adaptive task (the needle
-// valve tightened by the two wrist strategies, approached by a setup of generic robot actions)
-// through RunTask, its feedback, its result, the status topics, the attempts in the experience
-// store, and no damage event in the simulator.
+// The real run through the launch files (launch/needle_valve_tighten.launch): the simulated
+// hardware, perception, planning and the executor in one manager. The wrist strategies find
+// the valve with perception, plan the approach and the grasp, twist and regrasp, through
+// RunTask; the test checks the feedback, the result, perception's and the planner's answers,
+// the regrasps, the status topics, the attempts in the experience store, and no damage event
+// in the simulator.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
@@ -9,19 +11,20 @@
 #include <cstdio>
 #include <iostream>
 
-#include "../common/valve_grasp_configuration.h"
+#include "adaptive_bt/GripperCommandActionResult.h"
+#include "adaptive_bt/PerceiveDeviceActionResult.h"
+#include "adaptive_bt/PlanMotionActionResult.h"
 #include "adaptive_bt/RuntimeEvent.h"
 #include "adaptive_bt/TaskStatus.h"
 #include "adaptive_bt/TreeState.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
-#include "adaptive_bt/sim/scene.h"
 #include "executor_test_helpers.h"
 
 namespace
 {
-using abt_test::waitFor;
-
 using abt_test::privateParam;
+using abt_test::waitFor;
+using GoalStatus = actionlib_msgs::GoalStatus;
 }  // namespace
 
 TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
@@ -34,15 +37,13 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   abt_test::RunTaskClient client("/executor/run_task", true);
   ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
 
-  // The grasp configuration, from the same scene the hardware simulates (until perception and
-  // planning approach the valve by themselves).
-  const adaptive_bt::sim::Simulator model(adaptive_bt::sim::loadScene(privateParam("scene")));
-  const std::string grasp_q = abt_test::valveGraspConfiguration(model, "needle_valve");
-  ASSERT_FALSE(grasp_q.empty());
+  abt_test::LatestMessage<adaptive_bt::PerceiveDeviceActionResult> perceived(nh, "/perceive_device/result");
+  abt_test::LatestMessage<adaptive_bt::PlanMotionActionResult> plans(nh, "/plan_motion/result");
+  abt_test::LatestMessage<adaptive_bt::GripperCommandActionResult> grips(nh, "/gripper/command/result");
 
   abt_test::RunTaskGoal goal(client);
-  goal.send("", { "grasp_q=" + grasp_q });
-  ASSERT_TRUE(goal.waitDone(200.0)) << "no result within 200 s";
+  goal.send("", {});
+  ASSERT_TRUE(goal.waitDone(240.0)) << "no result within 240 s";
   if (goal.state() != actionlib::SimpleClientGoalState::SUCCEEDED)
     for (const auto& e : events.history())
       std::cerr << e.json << "\n";  // what the runtime did, for the failure's reader
@@ -51,7 +52,7 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   ASSERT_TRUE(result);
   EXPECT_TRUE(result->success);
   EXPECT_EQ(result->exit_reason, "");
-  EXPECT_EQ(result->tree, "Tighten");
+  EXPECT_EQ(result->tree, "Main");
   ASSERT_EQ(result->tasks.size(), 1u);
   EXPECT_EQ(result->tasks[0].task, "tighten");
   EXPECT_TRUE(result->tasks[0].success);
@@ -72,6 +73,27 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   ASSERT_TRUE(waitFor([&] { return damage.count() > 0; }, 5.0)) << "no /hardware/damage_events";
   EXPECT_EQ(damage.last().data, 0u);
 
+  // Perception found the valve in the wrist camera's image, and the planner's plans (the
+  // approach, the grasp, the wind-backs of the regrasps) brought the arm there.
+  int found = 0;
+  for (const auto& p : perceived.history())
+    found += p.status.status == GoalStatus::SUCCEEDED && p.result.observation.found &&
+             p.result.observation.device == "needle_valve";
+  EXPECT_GE(found, 1) << perceived.count() << " perception answers, none found the valve";
+  int planned = 0;
+  for (const auto& p : plans.history())
+  {
+    planned += p.status.status == GoalStatus::SUCCEEDED && !p.result.points.empty();
+    EXPECT_EQ(p.status.status, GoalStatus::SUCCEEDED) << p.result.message;
+  }
+  EXPECT_GE(planned, 2) << "the approach and the grasp";
+  // The first grasp and at least one regrasp held the bar (the gripper's own results): the
+  // regrasp closes on the handle under ROS, not on nothing.
+  int held = 0;
+  for (const auto& g : grips.history())
+    held += g.status.status == GoalStatus::SUCCEEDED && g.result.grasped;
+  EXPECT_GE(held, 2) << grips.count() << " gripper results";
+
   // The runtime events, the status with the headroom against the active limit, the tree state.
   bool attempt_ended = false, task_ended = false;
   for (const auto& e : events.history())
@@ -82,9 +104,9 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   }
   EXPECT_TRUE(attempt_ended);
   EXPECT_TRUE(task_ended);
-  // The strategies cannot tell the robot from the lockstep one: the wrist strategy's regrasps
-  // (open, wind back, close, is something held?) succeed as they do in lockstep, where no
-  // attempt of this run fails (robot_actions_test runs the same tree).
+  // The strategies cannot tell the robot from the lockstep one: the wrist strategy's grasp and
+  // regrasps (perceive, plan, close; open, wind back, close, is something held?) succeed as
+  // they do in lockstep (build/bin/sim_demo runs the same tree), where no attempt fails.
   for (const auto& e : events.history())
     EXPECT_FALSE(e.type == "attempt_ended" && e.outcome == "strategy_failed") << e.json;
   bool headroom = false;
@@ -97,7 +119,7 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   {
     ASSERT_EQ(t.paths.size(), t.statuses.size());
     for (const auto& p : t.paths)
-      tree_paths = tree_paths || p.rfind("Tighten/", 0) == 0;
+      tree_paths = tree_paths || p.rfind("Main/", 0) == 0;
   }
   EXPECT_TRUE(tree_paths);
 

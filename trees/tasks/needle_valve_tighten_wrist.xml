@@ -11,9 +11,13 @@
        with the bar between its jaws (device="needle_valve"). When the wrist runs out of range
        the strategy regrasps (opens, winds back by half a turn at 0.6 rad/s, which its effort
        limit allows, closes), as the paper's robot does.
-       Needs the lockstep resources (JointStateSource, DeviceStateSource, ArmMotion,
-       GripperControl, DevicePerception, MotionPlanner):
-         build/bin/sim_demo -->
+       Needs JointStateSource, DeviceStateSource, ArmMotion, GripperControl, DevicePerception
+       and MotionPlanner: in lockstep (build/bin/sim_demo) or under ROS
+       (launch/needle_valve_tighten.launch, `make run`).
+       The joint state counts as stale after 0.25 s, for the robot under ROS: there the reading
+       travels through the executor's callback queue, seen 0.15 s behind at twice real time on
+       two shared cores (needle_valve_tighten_setup.xml says more). In lockstep every reading
+       is fresh, so the bound does not change the run. -->
   <BehaviorTree ID="Main">
     <AdaptiveTask name="tighten" max_attempts="5" state_window="-0.1;0.1" state_bin_width="0.02">
       <Selector name="selector" type="adaptive_bt/CostMinimizingSelector"/>
@@ -27,7 +31,7 @@
                 nominal_attempt_duration_s="3.5" nominal_progress_per_attempt="0.5" nominal_overhead_s="0.2"/>
       <TaskCondition name="valve_tight" type="adaptive_bt/EffortSignatureCondition" joint="joint6"
                      threshold_nm="3.25" samples="5" strategies="strong"/>
-      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.05"/>
+      <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.25"/>
     </AdaptiveTask>
   </BehaviorTree>
 </root>

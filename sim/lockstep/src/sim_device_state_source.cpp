@@ -1,6 +1,5 @@
 #include "adaptive_bt/lockstep/sim_device_state_source.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace adaptive_bt::lockstep
@@ -13,10 +12,7 @@ SimDeviceStateSource::SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, 
   {
     known += (known.empty() ? "" : ", ") + v.params.name;
     if (v.params.name == device_)
-    {
-      is_valve_ = true;
-      valve_axis_base_ = (sim_->armBaseWorld().linear().transpose() * v.axis_world).normalized();
-    }
+      tracker_.emplace(sim_->arm(), sim_->armBaseWorld().linear().transpose() * v.axis_world);
   }
   bool is_estop = false;
   for (const auto& e : sim_->config().estops)
@@ -24,43 +20,23 @@ SimDeviceStateSource::SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, 
     known += (known.empty() ? "" : ", ") + e.params.name;
     is_estop = is_estop || e.params.name == device_;
   }
-  if (!is_valve_ && !is_estop)
+  if (!tracker_ && !is_estop)
     throw std::invalid_argument("the scene has no valve or e-stop named '" + device_ + "'" +
                                 (known.empty() ? std::string(" (it has none)") : "; it has: " + known));
-}
-
-void SimDeviceStateSource::trackValve() const
-{
-  const sim::Simulator::JointReading& r = sim_->reading();
-  if (r.stamp_s == tracked_stamp_s_)
-    return;
-  tracked_stamp_s_ = r.stamp_s;
-  const Eigen::Index dof = Eigen::Index(sim_->arm().dof());
-  const Eigen::Quaterniond tool(sim_->arm().toolPose(r.position_rad.head(dof)).linear());
-  const bool holding = (sim_->graspKind() == sim::Simulator::GraspKind::VALVE_HEAD_ON ||
-                        sim_->graspKind() == sim::Simulator::GraspKind::VALVE_SIDE) &&
-                       sim_->graspedName() == device_;
-  if (holding && holding_)
-  {
-    // The handle turns with the grasped tool: its rotation about the valve's axis since the
-    // last reading (right-handed about +axis is closing).
-    const Eigen::Quaterniond delta = tool * last_tool_.conjugate();
-    double angle = 2.0 * std::atan2(delta.vec().dot(valve_axis_base_), delta.w());
-    angle = std::atan2(std::sin(angle), std::cos(angle));
-    rotation_rad_ += angle;
-  }
-  holding_ = holding;
-  last_tool_ = tool;
 }
 
 DeviceReading SimDeviceStateSource::latest() const
 {
   DeviceReading d;
   d.stamp_s = sim_->now();
-  if (is_valve_)
+  if (tracker_)
   {
-    trackValve();
-    d.rotation_rad = rotation_rad_;
+    const sim::Simulator::JointReading& r = sim_->reading();
+    const bool holding = (sim_->graspKind() == sim::Simulator::GraspKind::VALVE_HEAD_ON ||
+                          sim_->graspKind() == sim::Simulator::GraspKind::VALVE_SIDE) &&
+                         sim_->graspedName() == device_;
+    tracker_->update(r.stamp_s, r.position_rad, holding);
+    d.rotation_rad = tracker_->rotationRad();
   }
   else
   {

@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -19,6 +20,10 @@ namespace adaptive_bt::nodelets
 ///   that still comes for it is dropped (goals are numbered), as is any answer after cancel().
 /// - A goal unanswered for `answer_timeout_s` of ROS time is cancelled and answered LOST with a
 ///   message naming the action, so a dead server cannot leave a request pending for ever.
+/// - The actionlib client is created once ROS time is valid (in the constructor if it is, else
+///   by connect() or the first send()): its constructor waits for a valid time, and under
+///   /use_sim_time in a nodelet manager that would block the manager's loading thread before
+///   the hardware nodelet that publishes /clock is loaded (docs/executor.md, "Ticking").
 ///
 /// Threading: send(), cancel() and poll() on one thread (the tick thread).
 template <class Action>
@@ -38,9 +43,21 @@ public:
   };
 
   PolledActionClient(ros::NodeHandle nh, const std::string& action, double answer_timeout_s)
-      : nh_(std::move(nh)), name_(nh_.resolveName(action)), client_(nh_, action, false), timeout_s_(answer_timeout_s)
+      : nh_(std::move(nh)), action_(action), name_(nh_.resolveName(action)), timeout_s_(answer_timeout_s)
   {
+    connect();
   }
+
+  /// Creates the actionlib client once ROS time is valid (no spin thread: answers come through
+  /// `nh`'s queue); true when it exists.
+  bool connect()
+  {
+    if (!client_ && ros::Time::isValid())
+      client_ = std::make_unique<Client>(nh_, action_, false);
+    return client_ != nullptr;
+  }
+
+  bool isServerConnected() const { return client_ && client_->isServerConnected(); }
 
   /// The action's resolved name, for messages.
   const std::string& name() const { return name_; }
@@ -48,7 +65,10 @@ public:
   /// Sends `goal`, replacing the one in flight. "" when sent, else why not (no server).
   std::string send(const Goal& goal)
   {
-    if (!client_.isServerConnected())
+    if (!connect())
+      return "the action server '" + name_ + "' cannot be reached yet: ROS time is not valid (no /clock under " +
+             "/use_sim_time)";
+    if (!client_->isServerConnected())
       return "the action server '" + name_ + "' is not connected (is its nodelet running?)";
     uint64_t number = 0;
     {
@@ -59,10 +79,10 @@ public:
     sent_at_ = ros::Time::now();
     pending_ = true;
     // Called on the spinner's thread; never with our mutex held while calling into actionlib.
-    client_.sendGoal(goal,
-                     [this, number](const GoalState& state, const ResultConstPtr& result) {
-                       deliver(number, Answer { state.state_, result, state.getText() });
-                     });
+    client_->sendGoal(goal,
+                      [this, number](const GoalState& state, const ResultConstPtr& result) {
+                        deliver(number, Answer { state.state_, result, state.getText() });
+                      });
     return "";
   }
 
@@ -77,7 +97,7 @@ public:
       ++sent_;  // whatever still comes is for a goal nobody waits for
       answer_.reset();
     }
-    client_.cancelGoal();
+    client_->cancelGoal();
   }
 
   bool pending() const { return pending_; }
@@ -113,8 +133,9 @@ private:
   }
 
   ros::NodeHandle nh_;
+  std::string action_;
   std::string name_;
-  Client client_;
+  std::unique_ptr<Client> client_;
   double timeout_s_;
   std::mutex mutex_;
   uint64_t sent_ = 0;             // under mutex_: the number of the goal answers are for

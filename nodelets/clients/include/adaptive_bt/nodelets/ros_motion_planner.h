@@ -37,6 +37,13 @@ public:
   const MotionPlan& result() const override;
   void cancel() override;
 
+  /// Creates the action client once ROS time is valid (see PolledActionClient); true when it
+  /// exists. request() does it too; the executor calls it from its readiness timer.
+  bool connect() { return client_.connect(); }
+  bool isServerConnected() const { return client_.isServerConnected(); }
+  /// The action's resolved name, for messages.
+  const std::string& actionName() const { return client_.name(); }
+
 private:
   void settle() const;
 

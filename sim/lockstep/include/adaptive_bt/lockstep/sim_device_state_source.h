@@ -1,10 +1,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "adaptive_bt/robot_resources.h"
 #include "adaptive_bt/sim/simulator.h"
+#include "adaptive_bt/sim/wrist_valve_tracker.h"
 
 namespace adaptive_bt::lockstep
 {
@@ -15,8 +17,9 @@ namespace adaptive_bt::lockstep
 /// axis between two joint-state readings — forward kinematics of the *measured* joint angles,
 /// noise included — is the handle's; while it does not, the reading stays where it was (a
 /// camera can tell the handle's angle only modulo its symmetry, so it cannot unwrap it). The
-/// simulator's own valve angle is never read. An e-stop's stroke and latch still come from the
-/// simulator (issue 10 measures them from the end-effector along the button's axis).
+/// simulator's own valve angle is never read (sim::WristValveTracker, which the ROS executor's
+/// WristDeviceStateSource shares; "holds" is the simulator's grasp of this valve). An e-stop's stroke and latch still
+/// come from the simulator (issue 10 measures them from the end-effector along the button's axis).
 ///
 /// Throws std::invalid_argument naming the device and the scene's valves and e-stops when the
 /// scene has neither of that name.
@@ -27,17 +30,11 @@ public:
   DeviceReading latest() const override;
 
 private:
-  void trackValve() const;
-
   std::shared_ptr<sim::Simulator> sim_;
   std::string device_;
-  bool is_valve_ = false;
-  Eigen::Vector3d valve_axis_base_ = Eigen::Vector3d::UnitZ();
-  // The wrist tracking (latest() is called on the tick thread; one update per new reading).
-  mutable double tracked_stamp_s_ = -1.0;
-  mutable bool holding_ = false;
-  mutable Eigen::Quaterniond last_tool_ = Eigen::Quaterniond::Identity();
-  mutable double rotation_rad_ = 0.0;
+  // The wrist tracking, for a valve (latest() is called on the tick thread; it ignores a
+  // reading it has already seen).
+  mutable std::optional<sim::WristValveTracker> tracker_;
 };
 
 }  // namespace adaptive_bt::lockstep

@@ -1,0 +1,62 @@
+<launch>
+  <!-- The robot in one nodelet manager: the hardware (simulated by default), perception,
+       planning and the executor, which runs `tree` on RunTask goals (/executor/run_task;
+       build/bin/run_task sends one). Every task launch file includes this one
+       (launch/needle_valve_tighten.launch).
+         roslaunch adaptive_bt bringup.launch tree:=/abs/path/tree.xml device:=needle_valve
+       Arguments:
+         tree              the tree document (BT.CPP v4 XML) the executor serves
+         scene             the scene the simulator, perception and planning share
+         device            the valve whose rotation the executor measures through the grasped
+                           wrist (adaptive_bt/WristDeviceStateProvider); "" for none
+         experience        the SQLite experience store (kept across runs)
+         real_time_factor  simulated seconds per wall second (sim:=true)
+         record            true: a rosbag of the run's topics, to `bag`
+         sim               false: no simulator and no /clock; name your Hardware plugin in
+                           `hardware` (none for the real Z1 ships here)
+         hardware          the Hardware plugin's lookup name (default with sim: adaptive_bt/SimHardware)
+         plugins           node libraries and adaptive plugins to load by lookup name, a list
+         run               the experience store's run name for these trials -->
+  <arg name="tree"/>
+  <arg name="scene" default="$(find adaptive_bt)/config/scenes/needle_valve.yaml"/>
+  <arg name="device" default=""/>
+  <arg name="experience" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_experience.db')"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_run.bag')"/>
+  <arg name="sim" default="true"/>
+  <arg name="hardware" default=""/>
+  <arg name="plugins" default="[]"/>
+  <arg name="run" default="bringup"/>
+  <arg name="manager" default="adaptive_bt_manager"/>
+
+  <!-- The manager, the hardware, perception and planning. -->
+  <include file="$(find adaptive_bt)/launch/sim_hardware.launch">
+    <arg name="scene" value="$(arg scene)"/>
+    <arg name="rtf" value="$(arg real_time_factor)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_sim_time" value="$(arg sim)"/>
+    <arg name="hardware" value="$(eval hardware if hardware else ('adaptive_bt/SimHardware' if sim else ''))"/>
+  </include>
+
+  <!-- The executor: perception and planning built in (it takes goals once both are up), the
+       valve's rotation from the grasped wrist. -->
+  <node pkg="nodelet" type="nodelet" name="executor" output="screen"
+        args="load adaptive_bt/ExecutorNodelet $(arg manager) --no-bond">
+    <param name="tree" value="$(arg tree)"/>
+    <param name="experience" value="$(arg experience)"/>
+    <param name="run" value="$(arg run)"/>
+    <rosparam param="plugins" subst_value="true">$(arg plugins)</rosparam>
+    <param name="wait_for_perception_planning" value="true"/>
+    <rosparam if="$(eval device != '')" param="resource_providers">
+      [{name: device_state, type: adaptive_bt/WristDeviceStateProvider}]</rosparam>
+    <param if="$(eval device != '')" name="device_state/device" value="$(arg device)"/>
+    <param if="$(eval device != '')" name="device_state/scene" value="$(arg scene)"/>
+  </node>
+
+  <!-- What an operator wants to replay: the robot, the executor's view and the goals. -->
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="screen"
+        args="-O $(arg bag) /clock /joint_states /tf /heartbeat /hardware/fault /hardware/damage_events
+              /perceived_devices /executor/status /executor/tree_state /executor/events
+              /executor/run_task/goal /executor/run_task/feedback /executor/run_task/result"/>
+</launch>
