@@ -12,11 +12,14 @@ processes_of_master() {
     if [ "$pid" = "$$" ] || [ "$pid" = "$BASHPID" ]; then
       continue
     fi
-    while IFS= read -r -d '' entry; do
-      if [ "$entry" = "ROS_MASTER_URI=$uri" ]; then
-        echo "$pid"
-        break
-      fi
-    done <"$env_file" 2>/dev/null
+    # A process that ended meanwhile, or one of another user, cannot be read: not ours.
+    {
+      while IFS= read -r -d '' entry; do
+        if [ "$entry" = "ROS_MASTER_URI=$uri" ]; then
+          echo "$pid"
+          break
+        fi
+      done <"$env_file"
+    } 2>/dev/null
   done
 }

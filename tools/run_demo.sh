@@ -14,9 +14,10 @@
 #
 # It runs its own master on port N (11411 by default, or the next free one above it), so a
 # running roscore on 11311 is not disturbed, and prints the ROS_MASTER_URI to export for
-# bt_monitor or rostopic in another terminal. Ctrl-C cancels the goal (the executor runs the
-# recovery; Ctrl-C again leaves without waiting), then stops the launch. Every process it
-# started is gone when it exits: the launch is stopped with SIGINT (roslaunch stops its nodes),
+# bt_monitor or rostopic in another terminal. Ctrl-C (or SIGTERM) cancels the goal (the
+# executor runs the recovery; a second one leaves without waiting), then stops the launch.
+# Every process it started is gone when it exits: the launch is stopped with SIGINT (roslaunch
+# stops its nodes),
 # then whatever still runs with this run's ROS_MASTER_URI is terminated, and that is reported
 # as a failure (exit status 3).
 #
@@ -61,8 +62,11 @@ done
 # Debian's python3 first (a pyenv python3 breaks the ROS tools); this build's devel space and
 # this source tree as the package, as the tool wrappers in build/bin do.
 export PATH="/usr/bin:/bin:$PATH"
+# The setup file reads variables that may be unset.
+set +u
 # shellcheck disable=SC1091
 source "$build_dir/devel/setup.bash"
+set -u
 export ROS_PACKAGE_PATH="$source_dir${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}"
 export ROS_HOME="${ROS_HOME:-$build_dir/ros_home}"
 mkdir -p "$ROS_HOME"
@@ -101,7 +105,7 @@ else
 fi
 roslaunch -p "$port" adaptive_bt "$launch_file" "${launch_args[@]}" "${extra_args[@]}" >"$launch_log" 2>&1 &
 launch_pid=$!
-echo "run_demo: roslaunch adaptive_bt $launch_file ${launch_args[*]} ${extra_args[*]} (log: $launch_log)"
+echo "run_demo: roslaunch adaptive_bt $launch_file ${launch_args[*]}${extra_args[*]:+ ${extra_args[*]}} (log: $launch_log)"
 
 task_pid=""
 interrupts=0

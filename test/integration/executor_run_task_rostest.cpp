@@ -34,12 +34,19 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   abt_test::LatestMessage<adaptive_bt::RuntimeEvent> events(nh, "/executor/events");
   abt_test::LatestMessage<adaptive_bt::TaskStatus> status(nh, "/executor/status");
   abt_test::LatestMessage<adaptive_bt::TreeState> tree_state(nh, "/executor/tree_state");
-  abt_test::RunTaskClient client("/executor/run_task", true);
-  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
-
+  // Subscribed before the executor is ready (it waits for perception and planning), so the
+  // first answers, which come right after the goal, are not missed.
   abt_test::LatestMessage<adaptive_bt::PerceiveDeviceActionResult> perceived(nh, "/perceive_device/result");
   abt_test::LatestMessage<adaptive_bt::PlanMotionActionResult> plans(nh, "/plan_motion/result");
   abt_test::LatestMessage<adaptive_bt::GripperCommandActionResult> grips(nh, "/gripper/command/result");
+  abt_test::RunTaskClient client("/executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0)) << "no RunTask server";
+  // This node shares one connection per topic among its subscribers: once this one has its
+  // publisher, so has `perceived`.
+  const boost::function<void(const adaptive_bt::PerceiveDeviceActionResult::ConstPtr&)> ignore =
+      [](const adaptive_bt::PerceiveDeviceActionResult::ConstPtr&) {};
+  ros::Subscriber probe = nh.subscribe<adaptive_bt::PerceiveDeviceActionResult>("/perceive_device/result", 1, ignore);
+  ASSERT_TRUE(waitFor([&] { return probe.getNumPublishers() > 0; }, 10.0)) << "no /perceive_device/result publisher";
 
   abt_test::RunTaskGoal goal(client);
   goal.send("", {});
@@ -80,13 +87,17 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
     found += p.status.status == GoalStatus::SUCCEEDED && p.result.observation.found &&
              p.result.observation.device == "needle_valve";
   EXPECT_GE(found, 1) << perceived.count() << " perception answers, none found the valve";
+  // The strategy plans the approach with the bar both ways round and takes the better one, so
+  // one of those may be out of reach; what counts is that plans came and the arm moved on them.
   int planned = 0;
+  std::string refused;
   for (const auto& p : plans.history())
   {
     planned += p.status.status == GoalStatus::SUCCEEDED && !p.result.points.empty();
-    EXPECT_EQ(p.status.status, GoalStatus::SUCCEEDED) << p.result.message;
+    if (p.status.status != GoalStatus::SUCCEEDED)
+      refused += "\n  " + p.result.message;
   }
-  EXPECT_GE(planned, 2) << "the approach and the grasp";
+  EXPECT_GE(planned, 2) << "expected at least the approach and the grasp; refused:" << refused;
   // The first grasp and at least one regrasp held the bar (the gripper's own results): the
   // regrasp closes on the handle under ROS, not on nothing.
   int held = 0;
