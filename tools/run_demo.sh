@@ -17,9 +17,8 @@
 # bt_monitor or rostopic in another terminal. Ctrl-C (or SIGTERM) cancels the goal (the
 # executor runs the recovery; a second one leaves without waiting), then stops the launch.
 # Every process it started is gone when it exits: the launch is stopped with SIGINT (roslaunch
-# stops its nodes),
-# then whatever still runs with this run's ROS_MASTER_URI is terminated, and that is reported
-# as a failure (exit status 3).
+# stops its nodes), then whatever still runs with this run's ROS_MASTER_URI is terminated, and
+# that is reported as a failure (exit status 3).
 #
 # Exit status: 0 SUCCESS; 1 FAILURE of the task; 2 bad arguments or the launch did not come up;
 # 3 processes were left behind (terminated by the script); 130 interrupted.
