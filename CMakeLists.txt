@@ -32,7 +32,8 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp pluginlib rostest nodelet actionlib actionlib_msgs
     sensor_msgs std_msgs std_srvs rosgraph_msgs geometry_msgs tf2_ros tf2_eigen tf2_msgs message_generation)
   add_message_files(FILES JointTrajectoryPoint.msg HardwareFault.msg DetectedTag.msg PerceivedDevice.msg
-    TaskProgress.msg TaskOutcome.msg EffortHeadroom.msg TaskStatus.msg TreeState.msg RuntimeEvent.msg)
+    TaskProgress.msg TaskOutcome.msg EffortHeadroom.msg TaskStatus.msg TreeState.msg RuntimeEvent.msg
+    ArmStop.msg ArmStopApplied.msg)
   add_action_files(FILES ExecuteJointTrajectory.action GripperCommand.action NavigateBase.action
     PerceiveDevice.action PlanMotion.action RunTask.action)
   generate_messages(DEPENDENCIES std_msgs actionlib_msgs geometry_msgs)
@@ -553,6 +554,17 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
         ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
     endforeach()
+    # The stop path: the direct stop beside the cancel, and the cancel alone (~direct_stop false).
+    add_rostest_gtest(executor_stop_rostest test/integration/executor_stop.test test/integration/executor_stop_rostest.cpp)
+    target_include_directories(executor_stop_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+    target_link_libraries(executor_stop_rostest ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(executor_stop_rostest adaptive_bt_nodelets adaptive_bt_executor_nodelets
+      ${ABT_SHIPPED_LIBRARIES} ${PROJECT_NAME}_generate_messages_cpp)
+    add_rostest(test/integration/executor_stop_cancel_only.test DEPENDENCIES executor_stop_rostest)
+    foreach(stop_case stop stop_cancel_only)
+      set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${stop_case}.test PROPERTIES
+        ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+    endforeach()
     # The integrator's plugins, the bad starts and ScriptedHardware need the test plugin package.
     foreach(ex_case plugins fault)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
@@ -592,6 +604,23 @@ if(ADAPTIVE_BT_BENCH)
     target_link_libraries(bench_perception adaptive_bt_sim_camera adaptive_bt_perception benchmark::benchmark)
     target_compile_definitions(bench_perception PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     set_target_properties(bench_perception PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  endif()
+  # The reaction latency of the stop path under ROS (docs/performance.md): its own harness, not
+  # Google Benchmark. The ctest entry runs a short form and checks the run is complete and sane
+  # (the program's exit status), never a time.
+  if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
+    add_executable(bench_reaction bench/bench_reaction.cpp)
+    target_include_directories(bench_reaction PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+    target_link_libraries(bench_reaction ${catkin_LIBRARIES})
+    add_dependencies(bench_reaction adaptive_bt_nodelets adaptive_bt_executor_nodelets executor
+      ${ABT_SHIPPED_LIBRARIES} ${PROJECT_NAME}_generate_messages_cpp)
+    target_compile_definitions(bench_reaction PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      ABT_EXECUTOR_PATH="$<TARGET_FILE:executor>")
+    set_target_properties(bench_reaction PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    add_test(NAME bench_reaction_short
+      COMMAND ${CMAKE_BINARY_DIR}/catkin_generated/env_cached.sh ${CMAKE_BINARY_DIR}/bin/bench_reaction --crossings 200)
+    set_tests_properties(bench_reaction_short PROPERTIES TIMEOUT 180
+      ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
   endif()
 endif()
 

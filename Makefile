@@ -36,7 +36,7 @@ DEB_PACKAGES := \
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
 
-.PHONY: all setup build test test-asan bench fuzz run format clean
+.PHONY: all setup build test test-asan bench bench-reaction fuzz run format clean
 
 all: build
 
@@ -94,6 +94,12 @@ bench: build
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_sim --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_perception --benchmark_min_time=0.2
 	taskset -c $(BENCH_CPU) $(BUILD_DIR)/bin/bench_planning --benchmark_min_time=0.2
+
+# The stop path's reaction latency under ROS, 10,000 crossings in one manager, then with the
+# executor as a separate process (docs/performance.md). Not pinned: it runs several threads.
+bench-reaction: build
+	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction
+	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction --separate-process
 
 # libFuzzer on the XML loader, the script parser and adaptive tasks, FUZZ_SECONDS each.
 # Undefined behaviour stops the run like a crash (-fno-sanitize-recover), so it leaves an

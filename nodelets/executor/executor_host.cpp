@@ -126,7 +126,8 @@ void ExecutorHost::createResources()
   const sim::ArmModel z1 = sim::ArmModel::z1();
   for (const auto& j : z1.joints())
     joints.push_back({ j.name, j.lower_rad, j.upper_rad });
-  arm_ = std::make_shared<RosArmMotion>(nh_, params_.arm_action, std::move(joints), joint_states_);
+  arm_ = std::make_shared<RosArmMotion>(nh_, params_.arm_action, std::move(joints), joint_states_,
+                                        params_.direct_stop ? params_.arm_stop_topic : std::string());
   gripper_ = std::make_shared<RosGripperControl>(nh_, params_.gripper_action, params_.gripper_joint, joint_states_);
   base_ = std::make_shared<RosBaseMotion>(nh_, params_.base_action);
   resources_->add<JointStateSource>(joint_states_);

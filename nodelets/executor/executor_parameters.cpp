@@ -202,11 +202,12 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
   readRate(pnh, "min_tick_rate_hz", p.min_tick_rate_hz);
   readRate(pnh, "heartbeat_rate_hz", p.heartbeat_rate_hz);
   readRate(pnh, "status_rate_hz", p.status_rate_hz);
+  readBool(pnh, "direct_stop", p.direct_stop);
   const std::pair<const char*, std::string*> names[] = {
     { "joint_states_topic", &p.joint_states_topic }, { "arm_action", &p.arm_action },
     { "gripper_action", &p.gripper_action },         { "base_action", &p.base_action },
     { "heartbeat_topic", &p.heartbeat_topic },       { "fault_topic", &p.fault_topic },
-    { "gripper_joint", &p.gripper_joint },
+    { "gripper_joint", &p.gripper_joint },           { "arm_stop_topic", &p.arm_stop_topic },
   };
   for (const auto& [name, value] : names)
   {

@@ -35,6 +35,8 @@ struct ExecutorParameters
   std::string base_action = "base/navigate";
   std::string heartbeat_topic = "heartbeat";
   std::string fault_topic = "hardware/fault";
+  std::string arm_stop_topic = "arm/stop";  ///< ~arm_stop_topic: the direct stop (ArmStop)
+  bool direct_stop = true;                  ///< ~direct_stop: false leaves stopping to the cancel
   std::string gripper_joint = "jointGripper";
 };
 

@@ -13,6 +13,9 @@
 // Fault latch (private): `~fault` (adaptive_bt/HardwareFault, latched) and `~reset`
 // (std_srvs/Trigger); see docs/sim.md. With SimHardware, `~damage_events` (std_msgs/UInt32,
 // latched): the simulator's damage events so far, for tests that must see none.
+// Direct stop: `arm/stop` (adaptive_bt/ArmStop, from the executor beside the arm action's
+// cancel) stops the motion of an arm goal sent before the stop's stamp at once; each one is
+// answered on `~arm_stops` (adaptive_bt/ArmStopApplied) after the stop took effect.
 // Camera (when the hardware has one): `camera/capture` (std_srvs/Trigger) asks for the next
 // frame; it goes out on `camera/image_raw` (mono8) and `camera/camera_info`. Images are taken on
 // request only (perception asks for one when a strategy asks perception), never streamed.
@@ -56,6 +59,8 @@
 #include <pluginlib/class_loader.hpp>
 #include <thread>
 
+#include "adaptive_bt/ArmStop.h"
+#include "adaptive_bt/ArmStopApplied.h"
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
 #include "adaptive_bt/GripperCommandAction.h"
 #include "adaptive_bt/HardwareFault.h"
@@ -84,6 +89,15 @@ Result endingResult(int32_t code, const std::string& text)
   Result result;
   describeEnding(result, code, text);
   return result;
+}
+
+/// CLOCK_MONOTONIC in ns (libstdc++'s steady_clock): comparable with the executor's stamps,
+/// also across processes on one machine.
+uint64_t monotonicNs()
+{
+  return uint64_t(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count());
 }
 }  // namespace
 
@@ -234,6 +248,10 @@ private:
       publishFaultLocked();
     }
     heartbeat_sub_ = nh.subscribe("heartbeat", 10, &HardwareNodelet::heartbeatCb, this);
+    arm_stops_pub_ = pnh.advertise<adaptive_bt::ArmStopApplied>("arm_stops", 100);
+    // On the queue of the arm action's callbacks: in one manager the executor's stop and the
+    // cancel it sends right after arrive here in that order.
+    arm_stop_sub_ = nh.subscribe("arm/stop", 10, &HardwareNodelet::armStopCb, this, ros::TransportHints().tcpNoDelay());
     trajectory_server_ = std::make_unique<TrajectoryServer>(
         nh, "arm/execute_trajectory", [this](TrajectoryServer::GoalHandle gh) { trajectoryGoalCb(gh); },
         [this](TrajectoryServer::GoalHandle gh) { trajectoryCancelCb(gh); }, false);
@@ -346,6 +364,7 @@ private:
   void trajectoryGoalCb(TrajectoryServer::GoalHandle gh)
   {
     const auto goal = gh.getGoal();
+    const ros::Time sent = gh.getGoalID().stamp;  // read before taking mutex_ (actionlib's lock)
     std::vector<std::vector<double>> positions;
     std::vector<double> times;
     for (const auto& p : goal->points)
@@ -359,7 +378,10 @@ private:
                 std::string refusal = callBackend(
                     "startTrajectory()", [&] { return hw_->startTrajectory(goal->joint_names, positions, times); });
                 if (refusal.empty())
+                {
                   feedback_countdown_ = 0;
+                  trajectory_goal_sent_ = sent;
+                }
                 return refusal;
               });
   }
@@ -367,8 +389,55 @@ private:
   void trajectoryCancelCb(TrajectoryServer::GoalHandle gh)
   {
     cancelGoal(
-        gh, trajectory_, [this] { callBackend("stopTrajectory()", [this] { hw_->stopTrajectory(); }); },
+        gh, trajectory_,
+        [this]
+        {
+          callBackend("stopTrajectory()", [this] { hw_->stopTrajectory(); });
+          last_cancel_stop_ns_ = monotonicNs();
+        },
         "cancelled: the arm stopped");
+  }
+
+  /// arm/stop, the executor's direct stop, on the nodelet's callback queue (a manager thread).
+  /// It stops the motion here, under `mutex_`, rather than leaving it to the control thread's
+  /// next period: the control thread holds `mutex_` only while it steps the backend (never
+  /// while it sleeps), so the stop waits at most for one step in progress, and the control
+  /// thread waits at most for the stop itself. The stop has taken effect when stopTrajectory()
+  /// has returned: from then on write() holds the arm where it is. The goal ends PREEMPTED; the
+  /// executor's cancel that follows finds it ended (actionlib then calls no cancel callback).
+  /// Only a goal sent before the stop is stopped: a newer one (the next attempt's motion, which
+  /// over TCPROS may overtake the stop) is left alone; a stop in the same ROS-time instant as its
+  /// goal is left to the cancel.
+  void armStopCb(const adaptive_bt::ArmStop::ConstPtr& stop)
+  {
+    static const std::string kStopped = "stopped: the executor's direct stop";
+    Outbox outbox;
+    adaptive_bt::ArmStopAppliedPtr applied(new adaptive_bt::ArmStopApplied);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!fault_ && trajectory_.hasActive() && trajectory_goal_sent_ < stop->header.stamp)
+        try
+        {
+          callBackend("stopTrajectory()", [this] { hw_->stopTrajectory(); });
+          applied->stopped_ns = monotonicNs();
+          applied->stopped_by = adaptive_bt::ArmStopApplied::DIRECT;
+          outbox.add(trajectory_.finish(
+              GoalOutcome::CANCELED, endingResult<TrajectoryResult>(TrajectoryResult::PREEMPTED, kStopped), kStopped));
+        }
+        catch (const BackendError& error)
+        {
+          latchFaultLocked(error, outbox);
+        }
+      else if (stop->reading_arrival_ns > 0 && last_cancel_stop_ns_ >= stop->reading_arrival_ns)
+      {
+        applied->stopped_ns = last_cancel_stop_ns_;
+        applied->stopped_by = adaptive_bt::ArmStopApplied::CANCEL;
+      }
+    }
+    outbox.send();
+    // After the stop, off its path: the answer, for tracing (bench_reaction).
+    applied->stop = *stop;
+    arm_stops_pub_.publish(applied);
   }
 
   void gripperGoalCb(GripperServer::GoalHandle gh)
@@ -917,7 +986,8 @@ private:
   bool require_heartbeat_ = true;
 
   ros::Publisher joint_pub_, clock_pub_, fault_pub_, damage_pub_;
-  ros::Subscriber heartbeat_sub_;
+  ros::Subscriber heartbeat_sub_, arm_stop_sub_;
+  ros::Publisher arm_stops_pub_;
   ros::ServiceServer reset_service_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   std::unique_ptr<TrajectoryServer> trajectory_server_;
@@ -926,6 +996,8 @@ private:
 
   std::mutex mutex_;
   TrajectorySlot trajectory_;
+  ros::Time trajectory_goal_sent_;    // the active arm goal's GoalID stamp
+  uint64_t last_cancel_stop_ns_ = 0;  // CLOCK_MONOTONIC when a cancel last stopped the arm
   int feedback_countdown_ = 0;
   GripperSlot gripper_;
   int gripper_still_steps_ = 0;

@@ -7,9 +7,11 @@
 namespace adaptive_bt::nodelets
 {
 RosArmMotion::RosArmMotion(ros::NodeHandle& nh, const std::string& action, std::vector<Joint> joints,
-                           std::shared_ptr<const RosJointStateSource> joint_states)
+                           std::shared_ptr<const RosJointStateSource> joint_states, const std::string& stop_topic)
     : nh_(nh), action_(nh.resolveName(action)), joints_(std::move(joints)), joint_states_(std::move(joint_states))
 {
+  if (!stop_topic.empty())
+    stop_pub_ = nh_.advertise<adaptive_bt::ArmStop>(stop_topic, 10);
   for (const auto& j : joints_)
     names_.push_back(j.name);
 }
@@ -124,6 +126,18 @@ void RosArmMotion::cancel()
 {
   if (status_.state != MotionStatus::State::RUNNING)
     return;
+  if (stop_pub_)
+  {
+    // Before the cancel: inside a manager both land on the hardware's one callback queue in
+    // publish order, so the stop is handled first. Published as a shared pointer (no copy, no
+    // serialization in the manager) and never touched again.
+    adaptive_bt::ArmStopPtr stop(new adaptive_bt::ArmStop);
+    stop->header.stamp = ros::Time::now();
+    if (const sensor_msgs::JointState::ConstPtr& reading = joint_states_->message())
+      stop->reading_stamp = reading->header.stamp;
+    stop->reading_arrival_ns = joint_states_->arrivalNs();
+    stop_pub_.publish(stop);
+  }
   client_->cancelGoal();
   status_.state = MotionStatus::State::CANCELED;
 }

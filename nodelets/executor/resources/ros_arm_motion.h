@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "adaptive_bt/ArmStop.h"
 #include "adaptive_bt/ExecuteJointTrajectoryAction.h"
 #include "adaptive_bt/robot_resources.h"
 #include "ros_joint_state_source.h"
@@ -23,7 +24,11 @@ namespace adaptive_bt::nodelets
 /// - FAILED carries the action's error_string (an overload, a lost heartbeat, not arrived, a
 ///   hardware fault); SUCCEEDED when the arm arrived; progress from the action's feedback.
 /// - cancel() cancels the goal and is CANCELED at once, as the simulator's executor is; the
-///   hardware stops the arm when the cancel arrives (within the manager, microseconds).
+///   hardware stops the arm when the cancel arrives (within the manager, microseconds). With a
+///   stop topic, cancel() first publishes the direct stop (adaptive_bt/ArmStop, a shared
+///   pointer) there: in one manager it reaches the hardware's callback queue ahead of the
+///   cancel, without actionlib's serialized GoalID and its goal bookkeeping (docs/executor.md,
+///   "The stop path"). The cancel still follows, so the goal ends even if the stop is lost.
 /// currentPositions() reads the latest joint state (throws before the first one).
 /// The action client is created by connect(), not by the constructor: actionlib's client waits
 /// in its constructor for a valid ROS time, and under /use_sim_time that would block a nodelet
@@ -38,8 +43,9 @@ public:
     double lower_rad;
     double upper_rad;
   };
+  /// `stop_topic` "" sends no direct stop: the cancel alone stops the arm.
   RosArmMotion(ros::NodeHandle& nh, const std::string& action, std::vector<Joint> joints,
-               std::shared_ptr<const RosJointStateSource> joint_states);
+               std::shared_ptr<const RosJointStateSource> joint_states, const std::string& stop_topic = "");
 
   const std::vector<std::string>& jointNames() const override { return names_; }
   std::vector<double> currentPositions() const override;
@@ -63,6 +69,7 @@ private:
 
   ros::NodeHandle nh_;
   std::unique_ptr<actionlib::SimpleActionClient<Action>> client_;
+  ros::Publisher stop_pub_;
   std::string action_;
   std::vector<std::string> names_;
   std::vector<Joint> joints_;
