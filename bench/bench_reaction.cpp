@@ -12,7 +12,9 @@
 //
 // The joint states the executor reads come from this program (`/bench/joint_states`, the
 // executor's ~joint_states_topic), at the hardware's sensor period: effort below the limit,
-// then, at a random phase, `debounce_samples` readings above it. Both ends stamp on
+// then, from a random phase on, above it until the stop has come back. The stop names the
+// reading it answered, which must be at least the `debounce_samples`-th one over the limit (it
+// is later when the executor's queue dropped a reading: counted as fired late). Both ends stamp on
 // CLOCK_MONOTONIC: the executor when the reading arrives (carried in the ArmStop message), the
 // hardware when the stop took effect (in its ArmStopApplied answer); nothing is logged on the
 // path and the figures are collected from those answers.
@@ -71,6 +73,7 @@ const double kEffortLimitNm = 10.0;     // the strategy's safe limit on joint1
 const double kOverLimitNm = 20.0;       // a crossing's reading
 const double kStopTimeoutS = 2.0;       // wall seconds for a crossing's stop to come back
 const double kReArmTimeoutS = 5.0;      // wall seconds for the next attempt's motion to run
+const int kSettlePeriods = 10;          // sensor periods below the limit between crossings
 const double kMotionDurationS = 1.0e5;  // the long motion: joint1 creeps 0.3 rad over it
 const double kMotionOffsetRad = 0.3;
 
@@ -225,8 +228,11 @@ struct Shared
   std::string feedback_goal;                                   // the arm goal giving feedback
 };
 
-/// The executor's sensor stream: readings at the sensor period; on request, `debounce` readings
-/// over the limit starting at a random fraction of a period (the crossing's phase).
+/// The executor's sensor stream: readings at the sensor period. A crossing starts at a random
+/// fraction of a period (its phase against the hardware's control loop and the executor's
+/// timers) and stays over the limit until the bench ends it, once the stop has come back: a
+/// reading the executor's small subscriber queue drops (ticks falling behind) then only delays
+/// the firing, and the bench sees which reading fired.
 class SensorStream
 {
 public:
@@ -241,6 +247,7 @@ public:
       fail("the hardware's joint states have no joint1");
     template_.effort.assign(template_.name.size(), 0.0);
     template_.velocity.assign(template_.name.size(), 0.0);
+    over_stamps_.reserve(4096);
   }
   ~SensorStream()
   {
@@ -252,16 +259,21 @@ public:
   {
     thread_ = std::thread([this] { loop(); });
   }
-  size_t subscribers() const { return pub_.getNumSubscribers(); }
 
-  /// Asks for the next crossing; returns once its last reading is published, with that
-  /// reading's stamp (the one that completes the debounce).
-  ros::Time cross(int debounce)
+  /// Readings go over the limit from the next one on (after the random phase).
+  void startCrossing()
   {
-    std::unique_lock<std::mutex> lock(mutex_);
-    crossing_readings_ = debounce;
-    cv_.wait(lock, [this] { return crossing_readings_ == 0 || !running_; });
-    return completing_stamp_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    over_stamps_.clear();
+    crossing_ = true;
+    phase_pending_ = true;
+  }
+  /// Readings are below the limit again; returns the stamps of the crossing's readings.
+  std::vector<ros::Time> endCrossing()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    crossing_ = false;
+    return over_stamps_;
   }
 
 private:
@@ -272,15 +284,11 @@ private:
     ros::Time last_stamp;
     while (running_ && ros::ok())
     {
-      int remaining = 0;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        remaining = crossing_readings_;
-        if (remaining > 0 && !in_crossing_)
+        if (phase_pending_)
         {
-          // A new crossing starts at a random phase against the hardware's control loop and
-          // the executor's timers.
-          in_crossing_ = true;
+          phase_pending_ = false;
           next += std::chrono::duration_cast<Clock::duration>(period_ * phase(rng_));
         }
       }
@@ -293,22 +301,16 @@ private:
         stamp = last_stamp + ros::Duration(0, 1000);
       last_stamp = stamp;
       msg->header.stamp = stamp;
-      if (remaining > 0)
-        msg->effort[joint1_] = kOverLimitNm;
-      pub_.publish(msg);
-      if (remaining > 0)
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (--crossing_readings_ == 0)
+        if (crossing_)
         {
-          in_crossing_ = false;
-          completing_stamp_ = stamp;
-          cv_.notify_all();
+          msg->effort[joint1_] = kOverLimitNm;
+          over_stamps_.push_back(stamp);
         }
       }
+      pub_.publish(msg);  // never touched again
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    cv_.notify_all();
   }
 
   sensor_msgs::JointState template_;
@@ -319,10 +321,9 @@ private:
   std::atomic<bool> running_ { true };
   std::thread thread_;
   std::mutex mutex_;
-  std::condition_variable cv_;
-  int crossing_readings_ = 0;  // under mutex_
-  bool in_crossing_ = false;   // under mutex_
-  ros::Time completing_stamp_;
+  bool crossing_ = false;               // under mutex_
+  bool phase_pending_ = false;          // under mutex_
+  std::vector<ros::Time> over_stamps_;  // under mutex_: the crossing's readings so far
 };
 
 template <class Predicate>
@@ -436,44 +437,69 @@ int main(int argc, char** argv)
   std::uniform_int_distribution<int> whole_periods(0, 3);
   std::vector<double> reaction_us;
   reaction_us.reserve(size_t(options.crossings));
-  int by_direct = 0, by_cancel = 0;
+  int by_direct = 0, by_cancel = 0, unmeasured = 0, late = 0;
   const std::string load_before = loadAverage();
-  std::string stopped_goal;  // the arm goal of the last crossing
-  size_t answered = 0;
-  for (int k = 0; k < options.crossings; ++k)
+  const Clock::time_point bench_start = Clock::now();
+  size_t seen = 0;  // answers looked at
+  while (int(reaction_us.size()) < options.crossings)
   {
-    // The next attempt's motion runs once the hardware gives feedback for a newer goal.
-    if (!waitFor(shared, kReArmTimeoutS,
-                 [&] { return !shared.feedback_goal.empty() && shared.feedback_goal != stopped_goal; }))
-      fail("crossing " + std::to_string(k) + ": the next attempt's motion did not start within " +
-           std::to_string(kReArmTimeoutS) + " s (run_task state " + run_task.getState().toString() + ")");
+    const std::string k = std::to_string(reaction_us.size());
+    // Readings below the limit for a while, so that every attempt that re-armed while the last
+    // crossing was held has seen its condition clear (or fired and been stopped); then a motion
+    // runs once the hardware gives fresh feedback.
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(kSettlePeriods * kSensorPeriodS / options.real_time_factor));
     {
       std::lock_guard<std::mutex> lock(shared.mutex);
-      stopped_goal = shared.feedback_goal;
+      shared.feedback_goal.clear();
     }
+    if (!waitFor(shared, kReArmTimeoutS, [&] { return !shared.feedback_goal.empty(); }))
+      fail("crossing " + k + ": no arm motion ran within " + std::to_string(kReArmTimeoutS) + " s (run_task state " +
+           run_task.getState().toString() + ")");
     // A random number of sensor periods into the motion; the phase within the period is the
-    // stream's (SensorStream::loop).
+    // stream's.
     std::this_thread::sleep_for(
         std::chrono::duration<double>(whole_periods(rng) * kSensorPeriodS / options.real_time_factor));
-    const ros::Time completing = stream.cross(options.debounce_samples);
-    if (!waitFor(shared, kStopTimeoutS, [&] { return shared.answers.size() > answered; }))
-      fail("crossing " + std::to_string(k) + ": no stop came back within " + std::to_string(kStopTimeoutS) +
-           " s for the reading at " + std::to_string(completing.toSec()) +
-           " s (is the hardware subscribed to arm/stop? run_task state " + run_task.getState().toString() + ")");
+    const ros::Time crossing_start = ros::Time::now();
+    stream.startCrossing();
+    // The answer to this crossing names one of its readings; answers to earlier readings are
+    // stops of motions that re-armed while the previous crossing was still held (skipped).
     adaptive_bt::ArmStopApplied::ConstPtr a;
-    {
-      std::lock_guard<std::mutex> lock(shared.mutex);
-      a = shared.answers[answered++];
-    }
-    if (a->stop.reading_stamp != completing)
-      fail("crossing " + std::to_string(k) + ": the stop answered the reading at " +
-           std::to_string(a->stop.reading_stamp.toSec()) + " s, not the one completing the debounce at " +
-           std::to_string(completing.toSec()) + " s (the condition fired early or late)");
+    const bool answered = waitFor(shared, kStopTimeoutS,
+                                  [&]
+                                  {
+                                    for (; seen < shared.answers.size(); ++seen)
+                                      if (shared.answers[seen]->stop.reading_stamp >= crossing_start)
+                                      {
+                                        a = shared.answers[seen++];
+                                        return true;
+                                      }
+                                    return false;
+                                  });
+    const std::vector<ros::Time> over = stream.endCrossing();
+    if (!answered)
+      fail("crossing " + k + ": no stop came back within " + std::to_string(kStopTimeoutS) + " s after " +
+           std::to_string(over.size()) + " readings over the limit (is the hardware subscribed to arm/stop? run_task " +
+           run_task.getState().toString() + ")");
+    const auto named = std::find(over.begin(), over.end(), a->stop.reading_stamp);
+    if (named == over.end())
+      fail("crossing " + k + ": the stop names the reading at " + std::to_string(a->stop.reading_stamp.toSec()) +
+           " s, which was not over the limit");
+    const int position = int(named - over.begin()) + 1;
+    if (position < options.debounce_samples)
+      fail("crossing " + k + ": the condition fired on reading " + std::to_string(position) + " over the limit; its " +
+           "debounce needs " + std::to_string(options.debounce_samples));
     if (a->stopped_by == adaptive_bt::ArmStopApplied::NONE)
-      fail("crossing " + std::to_string(k) + ": the hardware found no motion to stop");
+    {
+      ++unmeasured;  // the cancel stopped a motion sent in the stop's ROS-time instant
+      continue;
+    }
+    if (position > options.debounce_samples)
+      ++late;  // the executor did not see every reading (its queue dropped one)
     (a->stopped_by == adaptive_bt::ArmStopApplied::DIRECT ? by_direct : by_cancel)++;
     reaction_us.push_back(double(int64_t(a->stopped_ns) - int64_t(a->stop.reading_arrival_ns)) * 1e-3);
   }
+  const double bench_s = std::chrono::duration<double>(Clock::now() - bench_start).count();
   const std::string load_after = loadAverage();
   spinner.stop();
 
@@ -487,6 +513,8 @@ int main(int argc, char** argv)
   std::printf("crossings %d\n", int(reaction_us.size()));
   std::printf("stopped_by_direct %d\n", by_direct);
   std::printf("stopped_by_cancel %d\n", by_cancel);
+  std::printf("crossings_fired_late %d\n", late);
+  std::printf("crossings_unmeasured %d\n", unmeasured);
   std::printf("reaction_us_p50 %.1f\n", p50);
   std::printf("reaction_us_p99 %.1f\n", p99);
   std::printf("reaction_us_max %.1f\n", max);
@@ -499,6 +527,7 @@ int main(int argc, char** argv)
       "also_running hardware control loop (simulator, joint_states, /clock, tf 100 Hz), executor timers "
       "(heartbeat 20 Hz, min-rate tick 50 Hz, status 10 Hz), per attempt: selection, SQLite :memory: commit, "
       "events, tree state, feedback\n");
+  std::printf("wall_s %.1f\n", bench_s);
   std::printf("loadavg_before %s\n", load_before.c_str());
   std::printf("loadavg_after %s\n", load_after.c_str());
   std::fflush(stdout);
