@@ -44,7 +44,8 @@ TEST(ExecutorCancel, StopsTheArmRunsTheRecoveryThenPreempts)
       << "the arm's motion did not end after the cancel";
   const auto stopped = arm_results.history().at(size_t(arm_results_before));
   EXPECT_EQ(stopped.status.status, actionlib_msgs::GoalStatus::PREEMPTED) << stopped.status.text;
-  EXPECT_EQ(stopped.status.text, "cancelled: the arm stopped");
+  // The executor's direct stop (arm/stop) gets there before the action's cancel (docs/executor.md).
+  EXPECT_EQ(stopped.status.text, "stopped: the executor's direct stop");
   EXPECT_LT((ros::WallTime::now() - cancelled).toSec(), 2.0);
   EXPECT_FALSE(client.getState().isDone()) << "preempted before the recovery ran";
 
