@@ -291,6 +291,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   add_library(adaptive_bt_executor_ros
     nodelets/executor/executor_host.cpp
     nodelets/executor/executor_parameters.cpp
+    nodelets/executor/report_worker.cpp
     nodelets/executor/runtime_event_publisher.cpp
     nodelets/executor/resources/ros_arm_motion.cpp
     nodelets/executor/resources/ros_base_motion.cpp
@@ -302,7 +303,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor/include>
     PRIVATE ${CATKIN_DEVEL_PREFIX}/include ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
   target_link_libraries(adaptive_bt_executor_ros PUBLIC adaptive_bt_executor adaptive_bt_plugin_loader adaptive_bt_sim
-    ${catkin_LIBRARIES} PRIVATE adaptive_bt_experience)
+    adaptive_bt_report ${catkin_LIBRARIES} PRIVATE adaptive_bt_experience)
   add_dependencies(adaptive_bt_executor_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
   add_library(adaptive_bt_executor_nodelets nodelets/executor/executor_nodelet.cpp
     nodelets/executor/tf_device_state_provider.cpp)
@@ -312,6 +313,10 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   add_executable(executor nodelets/executor/executor_node.cpp)
   target_include_directories(executor PRIVATE ${CATKIN_DEVEL_PREFIX}/include ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
   target_link_libraries(executor adaptive_bt_executor_ros)
+  add_executable(bt_monitor tools/bt_monitor.cpp)
+  target_include_directories(bt_monitor PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(bt_monitor adaptive_bt_monitor_view ${catkin_LIBRARIES})
+  add_dependencies(bt_monitor ${PROJECT_NAME}_generate_messages_cpp)
   add_executable(run_task tools/run_task.cpp)
   target_include_directories(run_task PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
   target_link_libraries(run_task ${catkin_LIBRARIES})
@@ -335,6 +340,21 @@ target_compile_definitions(sim_demo PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOUR
 add_executable(experience tools/experience.cpp)
 target_link_libraries(experience adaptive_bt_experience SQLite::SQLite3)
 
+# The report of a run (docs/executor.md, "The report"): ROS-free, for build/bin/report and the
+# executor. It reads the store through the store's own statement class.
+add_library(adaptive_bt_report tools/report/src/trial_record.cpp tools/report/src/report_documents.cpp
+  tools/report/src/run_report_writer.cpp)
+target_include_directories(adaptive_bt_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/report/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/experience)
+target_link_libraries(adaptive_bt_report PUBLIC adaptive_bt_core PRIVATE adaptive_bt_experience SQLite::SQLite3)
+target_compile_definitions(adaptive_bt_report PRIVATE
+  ABT_PLOT_TIMELINE_TOOL="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_timeline.py")
+add_executable(report tools/report.cpp)
+target_link_libraries(report adaptive_bt_report)
+# bt_monitor's screen, ROS-free (tested without a master); bt_monitor itself is a roscpp node.
+add_library(adaptive_bt_monitor_view tools/monitor/monitor_view.cpp)
+target_include_directories(adaptive_bt_monitor_view PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools>)
+
 add_executable(perception_eval tools/perception_eval.cpp)
 target_link_libraries(perception_eval adaptive_bt_sim_camera adaptive_bt_perception)
 target_compile_definitions(perception_eval PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -342,9 +362,9 @@ target_compile_definitions(perception_eval PRIVATE ABT_SOURCE_DIR="${CMAKE_CURRE
 # build/bin/<tool>: runnable without sourcing anything. The wrapper puts this package's
 # source folder on ROS_PACKAGE_PATH (plugin XML) and its devel space on CMAKE_PREFIX_PATH
 # (plugin libraries), ahead of whatever the caller already has.
-set(ABT_TOOLS bt_run experience sim_demo perception_eval)
+set(ABT_TOOLS bt_run experience sim_demo perception_eval report)
 if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
-  list(APPEND ABT_TOOLS executor run_task)
+  list(APPEND ABT_TOOLS executor run_task bt_monitor)
 endif()
 foreach(tool ${ABT_TOOLS})
   set(ABT_TOOL_NAME ${tool})
@@ -410,6 +430,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The adaptive layer (ROS-free).
   abt_add_unit_test(experience_store_test test/unit/experience_store_test.cpp)
   target_link_libraries(experience_store_test adaptive_bt_experience SQLite::SQLite3)
+  abt_add_unit_test(monitor_view_test test/unit/monitor_view_test.cpp)
+  target_link_libraries(monitor_view_test adaptive_bt_monitor_view)
+  abt_add_unit_test(run_report_test test/unit/run_report_test.cpp)
+  target_link_libraries(run_report_test adaptive_bt_report adaptive_bt_experience)
   abt_add_unit_test(selector_test test/unit/selector_test.cpp)
   target_link_libraries(selector_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(conditions_test test/unit/conditions_test.cpp)
@@ -546,10 +570,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       add_rostest_gtest(executor_${ex_case}_rostest test/integration/executor_${ex_case}.test
         test/integration/executor_${ex_case}_rostest.cpp)
       target_include_directories(executor_${ex_case}_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+      target_compile_definitions(executor_${ex_case}_rostest PRIVATE ABT_BT_MONITOR="${CMAKE_BINARY_DIR}/bin/bt_monitor")
       target_link_libraries(executor_${ex_case}_rostest adaptive_bt_sim adaptive_bt_experience ${catkin_LIBRARIES}
         GTest::gtest)
       add_dependencies(executor_${ex_case}_rostest adaptive_bt_nodelets adaptive_bt_executor_nodelets executor
-        ${ABT_SHIPPED_LIBRARIES} ${PROJECT_NAME}_generate_messages_cpp)
+        bt_monitor ${ABT_SHIPPED_LIBRARIES} ${PROJECT_NAME}_generate_messages_cpp)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES
         ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
     endforeach()

@@ -8,7 +8,9 @@
 // the strategy and runs the recovery first. --cancel cancels it S seconds (wall) after it was
 // accepted (default 0), to try the stop with recovery. Exit status: 0 the goal succeeded (with
 // --cancel: it was preempted after its recovery); 1 it failed, was rejected or preempted; 2 bad
-// arguments or no executor; 130 cancelled by Ctrl-C.
+// arguments or no executor; 130 cancelled by Ctrl-C. The last line is SUCCESS, FAILURE or
+// PREEMPTED, with the goal's report folder when the executor writes one:
+// "SUCCESS (report: DIR)".
 
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
@@ -196,13 +198,15 @@ int main(int argc, char** argv)
       std::printf("plugin error: %s\n", e.c_str());
   }
   const std::string reason = result && !result->exit_reason.empty() ? result->exit_reason : state.getText();
+  // The last line is the summary (make run shows it): the outcome word first, then the report.
+  const std::string report = result && !result->report_dir.empty() ? " (report: " + result->report_dir + ")" : "";
   if (state == actionlib::SimpleClientGoalState::SUCCEEDED)
   {
-    std::printf("SUCCESS\n");
+    std::printf("SUCCESS%s\n", report.c_str());
     return 0;
   }
-  std::printf("%s%s%s\n", state == actionlib::SimpleClientGoalState::PREEMPTED ? "PREEMPTED" : "FAILURE",
-              state == actionlib::SimpleClientGoalState::REJECTED ? " (rejected)" : "",
+  std::printf("%s%s%s%s\n", state == actionlib::SimpleClientGoalState::PREEMPTED ? "PREEMPTED" : "FAILURE",
+              state == actionlib::SimpleClientGoalState::REJECTED ? " (rejected)" : "", report.c_str(),
               reason.empty() ? "" : (": " + reason).c_str());
   if (state == actionlib::SimpleClientGoalState::PREEMPTED && g_interrupts > 0)
     return 130;

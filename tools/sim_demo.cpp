@@ -207,12 +207,15 @@ int main(int argc, char** argv)
     }
 
     const lockstep::LockstepHost::RunResult run = host.run(tree, 600.0);
-    std::string tried;
+    std::string tried, report_commands;
     int counted = 0;
     double ratio = 0.0;
     for (const auto& name : host.runtime().taskNames())
       if (const TaskReport* r = host.runtime().report(name))
       {
+        if (!experience.empty())
+          report_commands += "   report: build/bin/report " + experience + " --trial " + std::to_string(r->trial_id) +
+                             " --out report_" + name + "_trial" + std::to_string(r->trial_id) + "\n";
         counted += r->counted_attempts;
         ratio = std::max(ratio, r->max_effort_ratio);
         for (const auto& a : r->attempts)
@@ -230,7 +233,8 @@ int main(int argc, char** argv)
               << "; counted " << counted << "; largest effort / safe limit " << formatRounded(ratio, 3)
               << "; damage events " << sim.damageEvents() << "; valve seating torque reached "
               << formatRounded(sim.valve(valve).maxSeatingTorqueNm(), 3) << " N·m ("
-              << (sim.valve(valve).isTight() ? "tight" : "not tight") << ")\n";
+              << (sim.valve(valve).isTight() ? "tight" : "not tight") << ")\n"
+              << report_commands;
   }
   return all_ok ? 0 : 1;
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <boost/make_shared.hpp>
+#include <cctype>
+#include <ctime>
 #include <pluginlib/class_loader.hpp>
 #include <stdexcept>
 
@@ -35,6 +37,21 @@ std::string joined(const std::vector<std::string>& names)
   for (const auto& n : names)
     out += (out.empty() ? "" : ", ") + n;
   return out.empty() ? std::string("(none)") : out;
+}
+
+/// The report folder's name: UTC time, tree and goal, in characters any file system takes.
+std::string reportFolderName(const std::string& tree, uint64_t goal)
+{
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm utc {};
+  gmtime_r(&now, &utc);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", &utc);
+  std::string name = std::string(stamp) + "_" + (tree.empty() ? "tree" : tree) + "_goal" + std::to_string(goal);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+      c = '_';
+  return name;
 }
 
 adaptive_bt::TaskProgress toMessage(const AdaptiveTaskProgress& p)
@@ -109,6 +126,17 @@ void ExecutorHost::start()
     throw std::runtime_error("parameter ~tree: the tree does not load: " + std::string(ex.what()));
   }
   executor_->setEventListener([this](const RuntimeEvent& e) { publishEvent(e); });
+  // The report is read back from the store on a connection of its own: an in-memory store has
+  // none to offer (and could not be rebuilt from afterwards).
+  if (params_.report_dir.empty())
+    ROS_INFO("executor '%s': ~report_dir is empty: no reports are written", name_.c_str());
+  else if (params_.experience == ":memory:")
+    ROS_WARN(
+        "executor '%s': no reports are written: ~experience is :memory:, and a report is read from the "
+        "experience store; set ~experience to a file",
+        name_.c_str());
+  else
+    reports_ = std::make_unique<ReportWorker>(name_);
   advertise();
   ROS_INFO("executor '%s': %s loaded (trees %s; main %s); ticking on %s, at least %.0f Hz", name_.c_str(),
            params_.tree.c_str(), joined(executor_->treeIds()).c_str(),
@@ -493,6 +521,7 @@ void ExecutorHost::sendResult(const GoalResult& r)
   }
   result.plugin_errors = r.plugin_errors;
   Server::GoalHandle& gh = it->second;
+  result.report_dir = startReport(r, gh.getGoalID().id);
   // The feedback as the goal ended (its last attempt's end), before the result: once the
   // result is sent the client takes no more feedback.
   if (!r.progress.empty())
@@ -502,8 +531,9 @@ void ExecutorHost::sendResult(const GoalResult& r)
       feedback.tasks.push_back(toMessage(p));
     gh.publishFeedback(feedback);
   }
-  ROS_INFO("executor '%s': goal %s %s%s%s", name_.c_str(), gh.getGoalID().id.c_str(), toStr(r.state),
-           r.exit_reason.empty() ? "" : ": ", r.exit_reason.c_str());
+  ROS_INFO("executor '%s': goal %s %s%s%s%s%s", name_.c_str(), gh.getGoalID().id.c_str(), toStr(r.state),
+           r.exit_reason.empty() ? "" : ": ", r.exit_reason.c_str(),
+           result.report_dir.empty() ? "" : "; its report: ", result.report_dir.c_str());
   switch (r.state)
   {
     case GoalState::SUCCEEDED:
@@ -521,6 +551,21 @@ void ExecutorHost::sendResult(const GoalResult& r)
   RuntimeOptions options = runtime_->options();
   ++options.trial_index;
   runtime_->setOptions(options);
+}
+
+std::string ExecutorHost::startReport(const GoalResult& r, const std::string& goal_id)
+{
+  if (!reports_)
+    return {};
+  report::RunReportRequest request;
+  request.db_path = params_.experience;
+  for (const AdaptiveTaskOutcome& t : r.tasks)
+    if (t.trial_id > 0)
+      request.trial_ids.push_back(t.trial_id);
+  request.out_dir = params_.report_dir + "/" + reportFolderName(r.tree_id, r.goal);
+  request.title = "Tree " + r.tree_id + ": " + toStr(r.state) + " (executor " + name_ + ", goal " + goal_id + ")";
+  reports_->enqueue(request);
+  return request.out_dir;
 }
 
 }  // namespace adaptive_bt::nodelets

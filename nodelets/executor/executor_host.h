@@ -17,6 +17,7 @@
 #include "adaptive_bt/plugin_loader.h"
 #include "adaptive_bt/resource_provider.h"
 #include "executor_parameters.h"
+#include "report_worker.h"
 #include "runtime_event_publisher.h"
 
 namespace pluginlib
@@ -81,6 +82,9 @@ private:
   void publishStatus();
   void publishEvent(const RuntimeEvent& event);
   void sendResult(const GoalResult& result);
+  /// Queues the ended goal's report (docs/executor.md, "The report"); returns its folder, or
+  /// "" when no report is written.
+  std::string startReport(const GoalResult& result, const std::string& goal_id);
   std::string goalIdOf(uint64_t goal) const;
 
   ros::NodeHandle nh_;
@@ -102,6 +106,7 @@ private:
   std::shared_ptr<AdaptiveRuntime> runtime_;
   std::shared_ptr<NodeFactory> factory_;
   std::unique_ptr<TaskExecutor> executor_;
+  std::unique_ptr<ReportWorker> reports_;  // null: no reports (~report_dir "", or the store in memory)
 
   std::unique_ptr<Server> server_;
   bool server_started_ = false;

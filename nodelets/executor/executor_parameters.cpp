@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,6 +43,16 @@ std::string typeName(const XmlRpc::XmlRpcValue& v)
 bool lookup(const ros::NodeHandle& pnh, const std::string& name, XmlRpc::XmlRpcValue& value)
 {
   return pnh.getParam(name, value);
+}
+
+/// $ROS_HOME/reports, or $HOME/.ros/reports as ROS itself defaults ROS_HOME.
+std::string defaultReportDir()
+{
+  const char* ros_home = std::getenv("ROS_HOME");
+  if (ros_home && *ros_home)
+    return std::string(ros_home) + "/reports";
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : "/tmp") + "/.ros/reports";
 }
 
 void readString(const ros::NodeHandle& pnh, const std::string& name, std::string& out, bool required = false)
@@ -192,6 +203,8 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
   readString(pnh, "experience", p.experience);
   if (p.experience.empty())
     fail("experience", "is empty; expected an SQLite file, or :memory:");
+  p.report_dir = defaultReportDir();
+  readString(pnh, "report_dir", p.report_dir);
   readString(pnh, "run", p.runtime.run);
   p.runtime.run = p.runtime.run.empty() ? "executor" : p.runtime.run;
   readString(pnh, "ablation", p.runtime.ablation);

@@ -23,6 +23,9 @@ struct ExecutorParameters
   std::string tree;                     ///< ~tree: the tree document (required)
   std::vector<std::string> plugins;     ///< ~plugins: lookup names to load or check (a list, or text "a, b")
   std::string experience = ":memory:";  ///< ~experience: SQLite file, ":memory:" by default
+  /// ~report_dir: where each goal's report goes (a folder per goal); default $ROS_HOME/reports
+  /// ($HOME/.ros/reports without ROS_HOME); "" (given as such) writes no report.
+  std::string report_dir;
   RuntimeOptions runtime;           ///< ~run, ~ablation, ~device_instance, ~seed, ~trial_index, ~include_earlier_trials
   double min_tick_rate_hz = 50.0;   ///< ~min_tick_rate_hz: ticks without joint states
   double heartbeat_rate_hz = 20.0;  ///< ~heartbeat_rate_hz

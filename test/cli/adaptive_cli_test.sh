@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bt_run with an adaptive task, and the experience tool, from the command line.
+# bt_run with an adaptive task, the experience tool and the report tool, from the command line.
 # usage: adaptive_cli_test.sh BIN_DIR SOURCE_DIR
 set -u
 BIN=$1
@@ -76,12 +76,38 @@ expect garbage 2 'garbage.db cannot be read: file is not a database' -- "$BIN/ex
 expect usage 2 'unknown command' -- "$BIN/experience" frobnicate "$TMP/x.db"
 expect usage_export 2 'wrong arguments' -- "$BIN/experience" export "$TMP/x.db"
 expect bad_store 2 'bt_run: .*cannot' -- "$BIN/bt_run" --experience "$TMP/garbage.db" "$EXAMPLE"
+expect report_garbage 2 'report: .*garbage.db cannot be read: file is not a database' -- \
+  "$BIN/report" "$TMP/garbage.db" --trial 1 --out "$TMP/r"
 
 # The lockstep demo on the simulator (make run).
 expect sim_demo 0 '^-- SUCCESS in .*attempts: fast, .*strong; counted 1; .*damage events 0; .*\(tight\)' -- "$BIN/sim_demo" --quiet
 expect sim_demo_events 0 'condition_fired by effort_limit \(joint6 effort' -- "$BIN/sim_demo"
 expect sim_demo_record 0 '^-- SUCCESS' -- "$BIN/sim_demo" --quiet --trials 2 --experience "$TMP/sim.db"
 expect sim_demo_check 0 '^attempts [1-9][0-9]* samples [1-9][0-9]*$' -- "$BIN/experience" check "$TMP/sim.db"
+expect sim_demo_report_command 0 "^   report: build/bin/report $TMP/sim.db --trial 2 --out report_tighten_trial2$" -- \
+  "$BIN/sim_demo" --quiet --experience "$TMP/sim_once.db" --trials 2
+
+# The report of a recorded lockstep trial, and what bad input says (build/bin/report).
+expect report 0 "^report: $TMP/report2$" -- "$BIN/report" "$TMP/sim.db" --trial 2 --out "$TMP/report2"
+expect report_table_head 0 '^\| attempt \| strategy \| outcome \| ended by \| duration \(s\) \| peak effort vs limit \| counted \| reason \|$' -- \
+  cat "$TMP/report2/attempts.md"
+expect report_table_done 0 '^\| [0-9]+ \| strong \| task_complete \| [a-z_]+ \| [0-9.]+ \| joint6 [0-9.]+ / [0-9.]+ N·m \([0-9]+ %\) \| yes \|' -- \
+  cat "$TMP/report2/attempts.md"
+expect report_table_limit 0 '^\| [0-9]+ \| fast \| condition_fired \| effort_limit \| [0-9.]+ \| joint6 [0-9.]+ / [0-9.]+ N·m \(1[0-9][0-9] %\) \|' -- \
+  cat "$TMP/report2/attempts.md"
+png_size=$(stat -c %s "$TMP/report2/timeline.png" 2>/dev/null || echo 0)
+if [ "$(head -c 8 "$TMP/report2/timeline.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" != 89504e470d0a1a0a ] || [ "$png_size" -lt 10000 ]; then
+  echo "FAIL report_png: $TMP/report2/timeline.png is not a PNG of at least 10000 bytes ($png_size)"
+  cat "$TMP/report2/plot.log" 2>/dev/null; failures=$((failures+1))
+else
+  passes=$((passes+1))
+fi
+expect report_unknown_trial 2 "no trial 9; it holds 2 trial\(s\): 1 \(tighten, run 'sim_demo' #0\), 2 \(tighten, run 'sim_demo' #1\)" -- \
+  "$BIN/report" "$TMP/sim.db" --trial 9 --out "$TMP/report9"
+expect report_missing_db 2 'nothing.db does not exist' -- "$BIN/report" "$TMP/nothing.db" --trial 1 --out "$TMP/r"
+expect report_missing_trial 2 'report: --trial N is missing' -- "$BIN/report" "$TMP/sim.db" --out "$TMP/r"
+expect report_bad_trial 2 "report: --trial 'two': expected a trial id" -- "$BIN/report" "$TMP/sim.db" --trial two --out "$TMP/r"
+expect report_extra 2 "report: unexpected argument 'extra'" -- "$BIN/report" "$TMP/sim.db" extra --trial 1 --out "$TMP/r"
 expect sim_demo_bad_arg 2 "unknown argument '--frobnicate'" -- "$BIN/sim_demo" --frobnicate
 expect sim_demo_no_valve 2 'needs a scene with a valve' -- "$BIN/sim_demo" --scene "$SRC/config/scenes/estop.yaml"
 

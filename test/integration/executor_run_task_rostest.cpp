@@ -1,13 +1,19 @@
 // The executor in one manager with the simulated hardware: a real adaptive task (the needle
 // valve tightened by the two wrist strategies, approached by a setup of generic robot actions)
 // through RunTask, its feedback, its result, the status topics, the attempts in the experience
-// store, and no damage event in the simulator.
+// store, no damage event in the simulator, bt_monitor attached to the running executor, and
+// the goal's report (attempts.md, timeline.png) in the folder the result names.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
+#include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "../common/valve_grasp_configuration.h"
 #include "adaptive_bt/RuntimeEvent.h"
@@ -22,6 +28,29 @@ namespace
 using abt_test::waitFor;
 
 using abt_test::privateParam;
+
+/// What `command` printed (stdout and stderr) and its exit status.
+std::pair<std::string, int> runCommand(const std::string& command)
+{
+  std::string output;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe)
+    return { "cannot run " + command, -1 };
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0)
+    output.append(buffer, n);
+  const int status = pclose(pipe);
+  return { output, WIFEXITED(status) ? WEXITSTATUS(status) : -1 };
+}
+
+std::string readFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 }  // namespace
 
 TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
@@ -42,6 +71,16 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
 
   abt_test::RunTaskGoal goal(client);
   goal.send("", { "grasp_q=" + grasp_q });
+
+  // bt_monitor attached to the running executor shows the tree and the attempt under way.
+  ASSERT_TRUE(waitFor([&] { return status.count() > 0; }, 60.0)) << "no /executor/status while the goal runs";
+  const auto [view, monitor_status] = runCommand(std::string(ABT_BT_MONITOR) + " /executor --once --timeout 30");
+  EXPECT_EQ(monitor_status, 0) << view;
+  EXPECT_NE(view.find("bt_monitor /executor  tree Tighten"), std::string::npos) << view;
+  EXPECT_NE(view.find("\ntree:\n  Tighten  "), std::string::npos) << view;
+  EXPECT_NE(view.find("task tighten  attempt "), std::string::npos) << view;
+  EXPECT_NE(view.find("\nattempts:\n"), std::string::npos) << view;
+
   ASSERT_TRUE(goal.waitDone(200.0)) << "no result within 200 s";
   if (goal.state() != actionlib::SimpleClientGoalState::SUCCEEDED)
     for (const auto& e : events.history())
@@ -100,6 +139,23 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
       tree_paths = tree_paths || p.rfind("Tighten/", 0) == 0;
   }
   EXPECT_TRUE(tree_paths);
+
+  // The report, written in the background: the folder appears once it is complete.
+  const std::string report_dir = result->report_dir;
+  ASSERT_FALSE(report_dir.empty()) << "the result names no report";
+  EXPECT_EQ(report_dir.rfind(std::string(std::getenv("ROS_HOME")) + "/reports/", 0), 0u)
+      << report_dir << ": not under the default $ROS_HOME/reports";
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(report_dir); }, 60.0)) << report_dir << " never appeared";
+  const std::string table = readFile(report_dir + "/attempts.md");
+  EXPECT_NE(table.find("## Task `tighten`"), std::string::npos) << table;
+  EXPECT_NE(table.find("**succeeded**"), std::string::npos) << table;
+  EXPECT_NE(table.find("| fast | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| strong | task_complete | valve_tight |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| " + std::to_string(result->tasks[0].attempts) + " | "), std::string::npos) << table;
+  const std::string png = readFile(report_dir + "/timeline.png");
+  ASSERT_GT(png.size(), 10000u) << readFile(report_dir + "/plot.log");
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  std::filesystem::remove_all(report_dir);
 
   // Every attempt is in the store, read back from its rows.
   adaptive_bt::SqliteExperienceStore::Options read_only;

@@ -449,6 +449,7 @@ void TaskExecutor::finish(GoalState state, const std::string& reason)
     o.counted_attempts = report->counted_attempts;
     o.attempts = int(report->attempts.size());
     o.exit_reason = report->exit_reason;
+    o.trial_id = report->trial_id;
     if (!o.success && !o.exit_reason.empty())
       failed_tasks += "; task '" + task + "': " + o.exit_reason;
     r.tasks.push_back(std::move(o));

@@ -55,6 +55,7 @@ struct AdaptiveTaskOutcome
   int counted_attempts = 0;
   int attempts = 0;  ///< every attempt, counted or not
   std::string exit_reason;
+  int64_t trial_id = 0;  ///< its trial in the experience store (for the report)
 };
 
 /// How a goal ended.
