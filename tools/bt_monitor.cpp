@@ -44,10 +44,16 @@ const char* const kUsage =
     "--lines: one line per change instead of redrawing (the default when not on a terminal).\n";
 
 volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_resized = 0;
 
 void onSignal(int)
 {
   g_stop = 1;
+}
+
+void onResize(int)
+{
+  g_resized = 1;
 }
 
 const char* statusName(uint8_t status)
@@ -256,6 +262,7 @@ int main(int argc, char** argv)
   const bool redraw_in_place = tty && !once && !lines;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  std::signal(SIGWINCH, onResize);  // redraw at the new size
   ros::NodeHandle nh;
   MonitorSubscriber monitor(nh, executor, !once && !redraw_in_place);
   if (redraw_in_place)
@@ -280,9 +287,10 @@ int main(int argc, char** argv)
         break;
       }
     }
-    else if (redraw_in_place && monitor.changed())
+    else if (redraw_in_place && (monitor.changed() || g_resized))
     {
       monitor.clearChanged();
+      g_resized = 0;
       redraw(monitor.state());
     }
     rate.sleep();

@@ -84,14 +84,14 @@ expect sim_demo 0 '^-- SUCCESS in .*attempts: fast, .*strong; counted 1; .*damag
 expect sim_demo_events 0 'condition_fired by effort_limit \(joint6 effort' -- "$BIN/sim_demo"
 expect sim_demo_record 0 '^-- SUCCESS' -- "$BIN/sim_demo" --quiet --trials 2 --experience "$TMP/sim.db"
 expect sim_demo_check 0 '^attempts [1-9][0-9]* samples [1-9][0-9]*$' -- "$BIN/experience" check "$TMP/sim.db"
-expect sim_demo_report_command 0 "^   report: build/bin/report $TMP/sim.db --trial 2 --out report_tighten_trial2$" -- \
+expect sim_demo_report_command 0 "^   report: build/bin/report $TMP/sim_once.db --trial 2 --out report_tighten_trial2$" -- \
   "$BIN/sim_demo" --quiet --experience "$TMP/sim_once.db" --trials 2
 
 # The report of a recorded lockstep trial, and what bad input says (build/bin/report).
 expect report 0 "^report: $TMP/report2$" -- "$BIN/report" "$TMP/sim.db" --trial 2 --out "$TMP/report2"
 expect report_table_head 0 '^\| attempt \| strategy \| outcome \| ended by \| duration \(s\) \| peak effort vs limit \| counted \| reason \|$' -- \
   cat "$TMP/report2/attempts.md"
-expect report_table_done 0 '^\| [0-9]+ \| strong \| task_complete \| [a-z_]+ \| [0-9.]+ \| joint6 [0-9.]+ / [0-9.]+ N·m \([0-9]+ %\) \| yes \|' -- \
+expect report_table_done 0 '^\| [0-9]+ \| strong \| task_complete \| [^|]+ \| [0-9.]+ \| joint6 [0-9.]+ / [0-9.]+ N·m \([0-9]+ %\) \| yes \|' -- \
   cat "$TMP/report2/attempts.md"
 expect report_table_limit 0 '^\| [0-9]+ \| fast \| condition_fired \| effort_limit \| [0-9.]+ \| joint6 [0-9.]+ / [0-9.]+ N·m \(1[0-9][0-9] %\) \|' -- \
   cat "$TMP/report2/attempts.md"

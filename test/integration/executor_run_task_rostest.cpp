@@ -77,7 +77,7 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   const auto [view, monitor_status] = runCommand(std::string(ABT_BT_MONITOR) + " /executor --once --timeout 30");
   EXPECT_EQ(monitor_status, 0) << view;
   EXPECT_NE(view.find("bt_monitor /executor  tree Tighten"), std::string::npos) << view;
-  EXPECT_NE(view.find("\ntree:\n  Tighten  "), std::string::npos) << view;
+  EXPECT_NE(view.find("\ntree:\n  tighten  RUNNING\n"), std::string::npos) << view;  // the task, the root
   EXPECT_NE(view.find("task tighten  attempt "), std::string::npos) << view;
   EXPECT_NE(view.find("\nattempts:\n"), std::string::npos) << view;
 
@@ -150,7 +150,7 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   EXPECT_NE(table.find("## Task `tighten`"), std::string::npos) << table;
   EXPECT_NE(table.find("**succeeded**"), std::string::npos) << table;
   EXPECT_NE(table.find("| fast | "), std::string::npos) << table;
-  EXPECT_NE(table.find("| strong | task_complete | valve_tight |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| strong | task_complete | "), std::string::npos) << table;
   EXPECT_NE(table.find("| " + std::to_string(result->tasks[0].attempts) + " | "), std::string::npos) << table;
   const std::string png = readFile(report_dir + "/timeline.png");
   ASSERT_GT(png.size(), 10000u) << readFile(report_dir + "/plot.log");

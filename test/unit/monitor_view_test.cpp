@@ -22,7 +22,10 @@ MonitorState sampleState()
   s.goal_id = "goal-1";
   s.has_status = true;
   s.has_tree_state = true;
-  s.nodes = { { "Tighten", "RUNNING" }, { "Tighten/tighten", "RUNNING" }, { "Tighten/tighten/fast", "RUNNING" } };
+  // Paths as TreeNode::fullPath() gives them: the root's is "<tree ID>/<name>".
+  s.nodes = { { "Tighten/tighten", "RUNNING" },
+              { "Tighten/tighten/monitor", "RUNNING" },
+              { "Tighten/tighten/monitor/fast", "RUNNING" } };
   MonitorTask t;
   t.task = "tighten";
   t.running = true;
@@ -49,7 +52,7 @@ TEST(MonitorView, GoldenTextOfASampleState)
                           "  last attempt ended: condition_fired by effort_limit",
                           "    joint6   [##############..............] 1.15 / 2.30 N·m  50 %",
                           "    joint5   [!!!!!!!!!!!!!!!!!!!!!!!!!!!!] 3.00 / 2.00 N·m  150 %",
-                          "tree:", "  Tighten  RUNNING", "    tighten  RUNNING", "      fast  RUNNING",
+                          "tree:", "  tighten  RUNNING", "    monitor  RUNNING", "      fast  RUNNING",
                           "attempts:", "  tighten #1  fast  strategy_finished  1.00 s  counted no",
                           "  tighten #2  fast  condition_fired by effort_limit  0.50 s  counted no"));
 }
@@ -92,7 +95,7 @@ TEST(MonitorView, CutToAShortTerminal)
                           "  last attempt ended: condition_fired by effort_limit",
                           "    joint6   [" + std::string(18, '#') + std::string(18, '.') + "] 1.15 / 2.30 N·m  50 %",
                           "    joint5   [" + std::string(36, '!') + "] 3.00 / 2.00 N·m  150 %",
-                          "tree:", "  Tighten  RUNNING", "  … 2 more node(s)",
+                          "tree:", "  tighten  RUNNING", "  … 2 more node(s)",
                           "attempts:", "  tighten #2  fast  condition_fired by effort_limit  0.50 s  counted no"));
   // 9 rows: 3 left, all the tree's (its heading, root, and the count of the rest).
   const auto nine = renderMonitor(sampleState(), 80, 9);

@@ -57,12 +57,15 @@ std::vector<std::string> taskLines(const MonitorTask& t, int width)
   return out;
 }
 
-std::string nodeLine(const MonitorNode& n)
+size_t depthOf(const MonitorNode& n) { return size_t(std::count(n.path.begin(), n.path.end(), '/')); }
+
+/// The node's own name, indented by its depth below the shallowest node (the root's path is
+/// already "Tree/root").
+std::string nodeLine(const MonitorNode& n, size_t root_depth)
 {
-  const size_t depth = size_t(std::count(n.path.begin(), n.path.end(), '/'));
   const size_t slash = n.path.rfind('/');
   const std::string name = slash == std::string::npos ? n.path : n.path.substr(slash + 1);
-  return "  " + std::string(2 * depth, ' ') + name + "  " + n.status;
+  return "  " + std::string(2 * (depthOf(n) - std::min(root_depth, depthOf(n))), ' ') + name + "  " + n.status;
 }
 
 std::string attemptLine(const MonitorAttempt& a)
@@ -142,8 +145,11 @@ std::vector<std::string> renderMonitor(const MonitorState& state, int width, int
   if (!state.last_event.empty())
     lines.push_back("event: " + state.last_event);
   tree.push_back("tree:");
+  size_t root_depth = state.nodes.empty() ? 0 : depthOf(state.nodes.front());
   for (const MonitorNode& n : state.nodes)
-    tree.push_back(nodeLine(n));
+    root_depth = std::min(root_depth, depthOf(n));
+  for (const MonitorNode& n : state.nodes)
+    tree.push_back(nodeLine(n, root_depth));
   if (state.nodes.empty())
     tree.push_back("  (no tree state yet)");
   log.push_back("attempts:");
