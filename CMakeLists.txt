@@ -345,7 +345,7 @@ target_link_libraries(experience adaptive_bt_experience SQLite::SQLite3)
 add_library(adaptive_bt_report tools/report/src/trial_record.cpp tools/report/src/report_documents.cpp
   tools/report/src/run_report_writer.cpp)
 target_include_directories(adaptive_bt_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/report/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/experience)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/experience ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(adaptive_bt_report PUBLIC adaptive_bt_core PRIVATE adaptive_bt_experience SQLite::SQLite3)
 target_compile_definitions(adaptive_bt_report PRIVATE
   ABT_PLOT_TIMELINE_TOOL="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_timeline.py")

@@ -75,6 +75,7 @@ TEST(ExecutorRunTask, TightensTheValveWithAttemptsRecordedAndNoDamage)
   // bt_monitor attached to the running executor shows the tree and the attempt under way.
   ASSERT_TRUE(waitFor([&] { return status.count() > 0; }, 60.0)) << "no /executor/status while the goal runs";
   const auto [view, monitor_status] = runCommand(std::string(ABT_BT_MONITOR) + " /executor --once --timeout 30");
+  std::cout << "bt_monitor --once:\n" << view;  // what an operator sees, for the test's log
   EXPECT_EQ(monitor_status, 0) << view;
   EXPECT_NE(view.find("bt_monitor /executor  tree Tighten"), std::string::npos) << view;
   EXPECT_NE(view.find("\ntree:\n  tighten  RUNNING\n"), std::string::npos) << view;  // the task, the root

@@ -21,6 +21,7 @@
 #include <set>
 #include <thread>
 
+#include "../common/temp_dir.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 
 using namespace adaptive_bt;
@@ -29,17 +30,10 @@ namespace fs = std::filesystem;
 
 namespace
 {
-struct TempDir
+/// A folder per test (its store files, its writer processes' files).
+struct TempDir : abt_test::TempDir
 {
-  fs::path path;
-  TempDir()
-  {
-    path = fs::temp_directory_path() / ("abt_store_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+  TempDir() : abt_test::TempDir("abt_store") {}
 };
 
 AttemptRecord attempt(int64_t trial, const std::string& strategy, double s0, double s1, int samples,

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../common/temp_dir.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/report/report_documents.h"
 #include "adaptive_bt/report/run_report_writer.h"
@@ -20,22 +21,11 @@
 using namespace adaptive_bt;
 using namespace adaptive_bt::report;
 using ::testing::HasSubstr;
+using TempDir = abt_test::TempDir;
 namespace fs = std::filesystem;
 
 namespace
 {
-struct TempDir
-{
-  fs::path path;
-  TempDir()
-  {
-    path = fs::temp_directory_path() / ("abt_report_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 /// An attempt of the needle-valve task on joints (joint5, joint6) whose joint6 effort ramps
 /// linearly from 0 to `peak6_nm` over `samples` samples (joint5 stays at -0.5 N·m).
@@ -92,6 +82,13 @@ int64_t recordTrial(SqliteExperienceStore& store)
   return trial;
 }
 
+/// recordTrial() into a new store file at `db_path`, closed again (as a finished run leaves it).
+int64_t recordTrialIn(const std::string& db_path)
+{
+  SqliteExperienceStore store(db_path);
+  return recordTrial(store);
+}
+
 std::string readAll(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -104,11 +101,7 @@ std::string readAll(const std::string& path)
 TEST(RunReport, AttemptTableFromARecordedTrial)
 {
   TempDir dir;
-  int64_t trial = 0;
-  {
-    SqliteExperienceStore store(dir.file("run.db"));
-    trial = recordTrial(store);
-  }
+  const int64_t trial = recordTrialIn(dir.file("run.db"));
   const TrialRecord record = readTrialRecord(dir.file("run.db"), trial);
   ASSERT_EQ(record.attempts.size(), 3u);
   EXPECT_EQ(record.attempts[2].limits.size(), 2u);  // joint5 9 N·m, joint6 4 N·m
@@ -141,11 +134,7 @@ TEST(RunReport, AttemptTableFromARecordedTrial)
 TEST(RunReport, LimitingJointAndTimelineExport)
 {
   TempDir dir;
-  int64_t trial = 0;
-  {
-    SqliteExperienceStore store(dir.file("run.db"));
-    trial = recordTrial(store);
-  }
+  const int64_t trial = recordTrialIn(dir.file("run.db"));
   const TrialRecord record = readTrialRecord(dir.file("run.db"), trial);
   // joint5 is at 0.5 of 9 N·m under strong; joint6 reaches 102 % of fast's limit.
   EXPECT_EQ(limitingJoint(record, record.attempts[2]), "joint6");
@@ -197,11 +186,7 @@ TEST(RunReport, BadInputsSayWhatIsWrong)
   {
     EXPECT_THAT(ex.what(), HasSubstr("missing.db does not exist"));
   }
-  int64_t trial = 0;
-  {
-    SqliteExperienceStore store(dir.file("run.db"));
-    trial = recordTrial(store);
-  }
+  const int64_t trial = recordTrialIn(dir.file("run.db"));
   try
   {
     readTrialRecord(dir.file("run.db"), trial + 7);
@@ -221,10 +206,7 @@ TEST(RunReport, WritesTheTableTheExportAndAValidPng)
   TempDir dir;
   RunReportRequest request;
   request.db_path = dir.file("run.db");
-  {
-    SqliteExperienceStore store(request.db_path);
-    request.trial_ids = { recordTrial(store) };
-  }
+  request.trial_ids = { recordTrialIn(request.db_path) };
   request.out_dir = dir.file("report/nested");
   request.title = "A test run";
   RunReportWriter().write(request);
@@ -240,10 +222,7 @@ TEST(RunReport, AFailingPlotNamesItsLog)
   TempDir dir;
   RunReportRequest request;
   request.db_path = dir.file("run.db");
-  {
-    SqliteExperienceStore store(request.db_path);
-    request.trial_ids = { recordTrial(store) };
-  }
+  request.trial_ids = { recordTrialIn(request.db_path) };
   request.out_dir = dir.file("report");
   std::ofstream(dir.file("bad_plot.py")) << "import sys\nsys.stderr.write('no matplotlib here\\n')\nsys.exit(3)\n";
   try

@@ -4,16 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/fixed_decimals.h"
+
 namespace adaptive_bt::monitor
 {
 namespace
 {
-std::string fixed(double value, int decimals)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
+using tools::fixedDecimals;
 
 bool isContinuationByte(unsigned char c)
 {
@@ -35,8 +32,9 @@ std::string headroomLine(const MonitorHeadroom& h, int width)
   name.resize(std::max<size_t>(name.size(), 8), ' ');
   const bool known = std::isfinite(h.effort_nm);
   const std::string numbers =
-      (known ? fixed(std::fabs(h.effort_nm), 2) : std::string("?")) + " / " + fixed(h.limit_nm, 2) + " N·m" +
-      (known && h.limit_nm > 0.0 ? "  " + fixed(100.0 * std::fabs(h.effort_nm) / h.limit_nm, 0) + " %" : "");
+      (known ? fixedDecimals(std::fabs(h.effort_nm), 2) : std::string("?")) + " / " + fixedDecimals(h.limit_nm, 2) +
+      " N·m" +
+      (known && h.limit_nm > 0.0 ? "  " + fixedDecimals(100.0 * std::fabs(h.effort_nm) / h.limit_nm, 0) + " %" : "");
   return "    " + name + " [" + headroomBar(h.effort_nm, h.limit_nm, bar_width) + "] " + numbers;
 }
 
@@ -57,7 +55,10 @@ std::vector<std::string> taskLines(const MonitorTask& t, int width)
   return out;
 }
 
-size_t depthOf(const MonitorNode& n) { return size_t(std::count(n.path.begin(), n.path.end(), '/')); }
+size_t depthOf(const MonitorNode& n)
+{
+  return size_t(std::count(n.path.begin(), n.path.end(), '/'));
+}
 
 /// The node's own name, indented by its depth below the shallowest node (the root's path is
 /// already "Tree/root").
@@ -71,8 +72,8 @@ std::string nodeLine(const MonitorNode& n, size_t root_depth)
 std::string attemptLine(const MonitorAttempt& a)
 {
   return "  " + a.task + " #" + std::to_string(a.attempt) + "  " + (a.strategy.empty() ? "—" : a.strategy) + "  " +
-         a.outcome + (a.ended_by.empty() ? "" : " by " + a.ended_by) + "  " + fixed(a.duration_s, 2) + " s  counted " +
-         a.counted;
+         a.outcome + (a.ended_by.empty() ? "" : " by " + a.ended_by) + "  " + fixedDecimals(a.duration_s, 2) +
+         " s  counted " + a.counted;
 }
 
 /// Fits the tree and the attempt log into `rows` lines below the goal and the tasks: the log

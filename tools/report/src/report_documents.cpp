@@ -5,16 +5,13 @@
 #include <limits>
 #include <sstream>
 
+#include "common/fixed_decimals.h"
+
 namespace adaptive_bt::report
 {
 namespace
 {
-std::string fixed(double value, int decimals)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
+using tools::fixedDecimals;
 
 /// A Markdown table cell: '|' and line breaks would break the row.
 std::string cell(const std::string& text)
@@ -79,8 +76,9 @@ std::string peakVersusLimit(const TrialRecord& trial, const RecordedAttempt& att
   const double peak = peakAbsEffort(trial, attempt, joint);
   const double limit = limitOf(attempt, joint)->limit_nm;
   if (std::isnan(peak))
-    return joint + " — / " + fixed(limit, 2) + " N·m (no samples)";
-  return joint + " " + fixed(peak, 2) + " / " + fixed(limit, 2) + " N·m (" + fixed(100.0 * peak / limit, 0) + " %)";
+    return joint + " — / " + fixedDecimals(limit, 2) + " N·m (no samples)";
+  return joint + " " + fixedDecimals(peak, 2) + " / " + fixedDecimals(limit, 2) + " N·m (" +
+         fixedDecimals(100.0 * peak / limit, 0) + " %)";
 }
 
 std::string counted(const RecordedAttempt& attempt)
@@ -103,7 +101,7 @@ std::string trialSummary(const TrialRecord& t)
            " attempt(s) recorded, " + std::to_string(attempts_counted) + " counted.";
   s += *t.success ? "**succeeded**" : "**failed**";
   s += " after " + std::to_string(t.counted_attempts) + " counted attempt(s) of " + std::to_string(t.attempts.size()) +
-       " in " + fixed(t.duration_s, 1) + " s";
+       " in " + fixedDecimals(t.duration_s, 1) + " s";
   return s + (t.result_reason.empty() ? "." : ": " + t.result_reason + ".");
 }
 }  // namespace
@@ -121,8 +119,8 @@ std::string attemptTableMarkdown(const std::string& title, const std::vector<Tri
     o << "|---:|---|---|---|---:|---|---|---|\n";
     for (const RecordedAttempt& a : t.attempts)
       o << "| " << a.index + 1 << " | " << cell(a.strategy) << " | " << cell(a.outcome) << " | " << cell(a.ended_by)
-        << " | " << fixed(a.duration_s, 2) << " | " << cell(peakVersusLimit(t, a)) << " | " << counted(a) << " | "
-        << cell(a.reason) << " |\n";
+        << " | " << fixedDecimals(a.duration_s, 2) << " | " << cell(peakVersusLimit(t, a)) << " | " << counted(a)
+        << " | " << cell(a.reason) << " |\n";
   }
   return o.str();
 }
