@@ -114,6 +114,11 @@ private:
     state_.nodes.clear();
     for (size_t i = 0; i < m->paths.size() && i < m->statuses.size(); ++i)
       state_.nodes.push_back({ m->paths[i], statusName(m->statuses[i]) });
+    // An empty tree state: the goal ended (no status follows it). Its tasks stay on screen,
+    // as they ended.
+    if (m->paths.empty())
+      for (MonitorTask& t : state_.tasks)
+        t.running = false;
     changed_ = true;
   }
 
@@ -213,7 +218,7 @@ void redraw(const MonitorState& state)
   std::string frame = "\x1b[H";
   // The last row stays empty: writing it would scroll the screen.
   for (const std::string& line : adaptive_bt::monitor::renderMonitor(state, width, height - 1))
-    frame += line + "\x1b[K\r\n";
+    frame += line + "\x1b[K\n";  // the terminal turns \n into \r\n
   frame += "\x1b[J";
   std::fwrite(frame.data(), 1, frame.size(), stdout);
   std::fflush(stdout);

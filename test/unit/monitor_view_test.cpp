@@ -110,5 +110,8 @@ TEST(MonitorView, BeforeAnythingArrived)
   s.executor = "/e";
   EXPECT_THAT(renderMonitor(s, 80, 0),
               ElementsAre("bt_monitor /e  tree —  goal (none running)", "waiting for /e/status and /e/tree_state ...",
-                          "tree:", "  (no tree state yet)", "attempts:", "  (none ended yet)"));
+                          "tree:", "  (no tree state yet)", "attempts:", "  (none ended since bt_monitor started)"));
+  // After a goal: an empty tree state came.
+  s.has_tree_state = true;
+  EXPECT_EQ(renderMonitor(s, 80, 0)[2], "  (no goal running)");
 }

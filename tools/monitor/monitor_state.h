@@ -59,8 +59,10 @@ struct MonitorState
   bool has_status = false;
   std::vector<MonitorNode> nodes;
   std::vector<MonitorTask> tasks;
-  std::deque<MonitorAttempt> attempts;  ///< oldest first; bounded by kMaxAttempts
-  std::string last_event;               ///< the latest event in words (a task's end, a plugin error)
+  /// Oldest first, bounded by kMaxAttempts; only those that ended while bt_monitor listened
+  /// (events are not latched: the store and the report have them all).
+  std::deque<MonitorAttempt> attempts;
+  std::string last_event;  ///< the latest event in words (a task's end, a plugin error)
   static constexpr size_t kMaxAttempts = 200;
 };
 

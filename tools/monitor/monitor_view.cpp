@@ -152,12 +152,12 @@ std::vector<std::string> renderMonitor(const MonitorState& state, int width, int
   for (const MonitorNode& n : state.nodes)
     tree.push_back(nodeLine(n, root_depth));
   if (state.nodes.empty())
-    tree.push_back("  (no tree state yet)");
+    tree.push_back(state.has_tree_state ? "  (no goal running)" : "  (no tree state yet)");
   log.push_back("attempts:");
   for (const MonitorAttempt& a : state.attempts)
     log.push_back(attemptLine(a));
   if (state.attempts.empty())
-    log.push_back("  (none ended yet)");
+    log.push_back("  (none ended since bt_monitor started)");
 
   if (height <= 0)
   {
