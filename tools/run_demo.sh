@@ -199,6 +199,22 @@ else
   fi
 fi
 
+# The executor writes the report after the result, on a thread of its own, into DIR.writing,
+# renamed to DIR when done (the plot takes a few seconds). Stopping the launch before that
+# would interrupt the plot (roslaunch signals the manager's whole process group).
+report_dir="$(sed -n 's/.*(report: \([^)]*\)).*/\1/p' <<<"${last_line:-}" | tail -n 1)"
+if [ -n "$report_dir" ] && [ $interrupts -eq 0 ]; then
+  report_wait_until=$((SECONDS + 60))
+  while [ ! -d "$report_dir" ] && [ $SECONDS -lt $report_wait_until ] && [ $interrupts -eq 0 ]; do
+    sleep 0.2
+  done
+  if [ ! -d "$report_dir" ]; then
+    echo "run_demo: the report $report_dir was not complete within 60 s" >&2
+  elif [ ! -s "$report_dir/timeline.png" ]; then
+    echo "run_demo: the report $report_dir has no timeline.png (see $report_dir/plot.log)" >&2
+  fi
+fi
+
 trap '' INT  # the launch is being stopped: a second Ctrl-C must not leave it half-way
 if ! stop_launch; then
   [ $status -eq 0 ] && summary="FAILURE: processes were left behind (see above); the task: $summary"

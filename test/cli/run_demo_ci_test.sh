@@ -1,7 +1,8 @@
 #!/bin/bash
 # `make run` in CI, shortened: tools/run_demo.sh with the given arguments (a higher real-time
-# factor). Fails when the demo fails, when its summary line is missing, or when a process of
-# its master is still running afterwards (checked here too, not only by the script).
+# factor). Fails when the demo fails, when its summary line is missing or names no complete
+# report (attempts.md and a PNG timeline.png), or when a process of its master is still running
+# afterwards (checked here too, not only by the script).
 #   run_demo_ci_test.sh SOURCE_DIR BUILD_DIR [run_demo.sh arguments...]
 set -u
 source_dir="$1"
@@ -21,6 +22,20 @@ if [ -z "$summary" ]; then
 elif [[ "$summary" != "run_demo: SUCCESS"* ]]; then
   echo "run_demo_ci_test: FAIL: the demo did not succeed: $summary"
   failed=1
+fi
+# The summary names the run's report: the attempt table and the timeline plot, complete.
+report_dir="$(sed -n 's/.*(report: \([^)]*\)).*/\1/p' <<<"$summary" | tail -n 1)"
+if [ -z "$report_dir" ]; then
+  echo "run_demo_ci_test: FAIL: the summary names no report: $summary"
+  failed=1
+else
+  for f in attempts.md timeline.png; do
+    [ -s "$report_dir/$f" ] || { echo "run_demo_ci_test: FAIL: the report $report_dir has no $f"; failed=1; }
+  done
+  if [ -s "$report_dir/timeline.png" ] && [ "$(head -c 8 "$report_dir/timeline.png" | od -An -tx1 | tr -d ' \n')" != 89504e470d0a1a0a ]; then
+    echo "run_demo_ci_test: FAIL: $report_dir/timeline.png is not a PNG"
+    failed=1
+  fi
 fi
 if [ "$status" -ne 0 ]; then
   echo "run_demo_ci_test: FAIL: run_demo.sh exited with status $status"
