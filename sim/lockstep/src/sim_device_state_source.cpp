@@ -42,9 +42,9 @@ DeviceReading SimDeviceStateSource::latest() const
   if (tracker_)
   {
     const sim::Simulator::JointReading& r = sim_->reading();
-    const bool holding = (sim_->graspKind() == sim::Simulator::GraspKind::VALVE_HEAD_ON ||
-                          sim_->graspKind() == sim::Simulator::GraspKind::VALVE_SIDE) &&
-                         sim_->graspedName() == device_;
+    // "Holds" is the gripper's own report (SimGripper::isGrasping), as under ROS
+    // (GripperControl::isGrasping): not the simulator's knowledge of what it holds.
+    const bool holding = sim_->graspKind() != sim::Simulator::GraspKind::NONE;
     tracker_->update(r.stamp_s, r.position_rad, holding);
     d.rotation_rad = tracker_->rotationRad();
   }

@@ -19,7 +19,7 @@ namespace adaptive_bt::lockstep
 /// noise included — is the handle's; while it does not, the reading stays where it was (a
 /// camera can tell the handle's angle only modulo its symmetry, so it cannot unwrap it). The
 /// simulator's own valve angle is never read (sim::WristValveTracker, which the ROS executor's
-/// WristDeviceStateSource shares; "holds" is the simulator's grasp of this valve). An e-stop's
+/// WristDeviceStateSource shares; "holds" is the gripper's report that it holds something). An e-stop's
 /// stroke and latch are measured from the tool's position along the button's axis
 /// (proprioception::ButtonStrokeTracker, on the same forward kinematics of the measured joints):
 /// the simulator's own stroke and latch are never read; the latch the button starts with is the
