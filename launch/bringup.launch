@@ -11,7 +11,8 @@
                            wrist (adaptive_bt/WristDeviceStateProvider); "" for none
          experience        the SQLite experience store (kept across runs)
          real_time_factor  simulated seconds per wall second (sim:=true)
-         record            true: a rosbag of the run's topics, to `bag`
+         record            true: a rosbag of the run's topics, one per launch: `bag` is the
+                           prefix, rosbag adds the start time (bag_2026-12-15-11-28-04.bag)
          sim               false: no simulator and no /clock; name your Hardware plugin in
                            `hardware` (none for the real Z1 ships here)
          hardware          the Hardware plugin's lookup name (default with sim: adaptive_bt/SimHardware)
@@ -23,7 +24,7 @@
   <arg name="experience" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_experience.db')"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="record" default="false"/>
-  <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_run.bag')"/>
+  <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_run')"/>
   <arg name="sim" default="true"/>
   <arg name="hardware" default=""/>
   <arg name="plugins" default="[]"/>
@@ -56,7 +57,7 @@
 
   <!-- What an operator wants to replay: the robot, the executor's view and the goals. -->
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="screen"
-        args="-O $(arg bag) /clock /joint_states /tf /heartbeat /hardware/fault /hardware/damage_events
+        args="-o $(arg bag) /clock /joint_states /tf /heartbeat /hardware/fault /hardware/damage_events
               /perceived_devices /executor/status /executor/tree_state /executor/events
               /executor/run_task/goal /executor/run_task/feedback /executor/run_task/result"/>
 </launch>

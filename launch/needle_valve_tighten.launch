@@ -9,7 +9,7 @@
   <arg name="experience" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/adaptive_bt_experience.db')"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="record" default="false"/>
-  <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/needle_valve_tighten.bag')"/>
+  <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/needle_valve_tighten')"/>
   <arg name="plugins" default="[]"/>
   <arg name="run" default="needle_valve_tighten"/>
   <include file="$(find adaptive_bt)/launch/bringup.launch">

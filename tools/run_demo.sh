@@ -205,10 +205,13 @@ fi
 report_dir="$(sed -n 's/.*(report: \([^)]*\)).*/\1/p' <<<"${last_line:-}" | tail -n 1)"
 if [ -n "$report_dir" ] && [ $interrupts -eq 0 ]; then
   report_wait_until=$((SECONDS + 60))
-  while [ ! -d "$report_dir" ] && [ $SECONDS -lt $report_wait_until ] && [ $interrupts -eq 0 ]; do
+  while [ ! -d "$report_dir" ] && [ ! -d "$report_dir.incomplete" ] && [ $SECONDS -lt $report_wait_until ] &&
+    [ $interrupts -eq 0 ]; do
     sleep 0.2
   done
-  if [ ! -d "$report_dir" ]; then
+  if [ -d "$report_dir.incomplete" ]; then
+    echo "run_demo: the report is incomplete: $report_dir.incomplete (see its plot.log)" >&2
+  elif [ ! -d "$report_dir" ]; then
     echo "run_demo: the report $report_dir was not complete within 60 s" >&2
   elif [ ! -s "$report_dir/timeline.png" ]; then
     echo "run_demo: the report $report_dir has no timeline.png (see $report_dir/plot.log)" >&2

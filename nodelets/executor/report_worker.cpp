@@ -64,13 +64,14 @@ void ReportWorker::writeOne(const report::RunReportRequest& request) const
   {
     failure = ex.what();
   }
-  // What was written is kept either way (a table without its plot still helps); the folder
-  // appears under its final name only now.
+  // What was written is kept either way (a table without its plot still helps), but only a
+  // complete report takes the final name: an incomplete one becomes DIR.incomplete.
+  const std::string renamed = failure.empty() ? final_dir : final_dir + ".incomplete";
   std::error_code ec;
   if (fs::exists(partial.out_dir, ec))
-    fs::rename(partial.out_dir, final_dir, ec);
+    fs::rename(partial.out_dir, renamed, ec);
   if (ec)
-    failure += (failure.empty() ? "" : "; ") + std::string("cannot rename ") + partial.out_dir + " to " + final_dir +
+    failure += (failure.empty() ? "" : "; ") + std::string("cannot rename ") + partial.out_dir + " to " + renamed +
                ": " + ec.message();
   if (failure.empty())
     ROS_INFO("executor '%s': report: %s", name_.c_str(), final_dir.c_str());

@@ -14,7 +14,8 @@ namespace adaptive_bt::nodelets
 /// for the store to be read or for the plot (tools/report: RunReportWriter, which draws in a
 /// posix_spawn'ed child, safe in a multithreaded manager). Each report is written into
 /// `<out_dir>.writing` and renamed to `out_dir` when complete, so a reader that sees the folder
-/// sees all of it. The outcome is logged ("report: DIR", or why it failed); a failure never
+/// sees all of it; an incomplete one (the plot failed or was interrupted) is renamed to
+/// `<out_dir>.incomplete`. The outcome is logged ("report: DIR", or why it failed); a failure never
 /// touches the goal, which has ended already.
 class ReportWorker
 {
