@@ -2,13 +2,32 @@
 // its own (messages over TCPROS), for users who run no nodelet manager.
 //   executor _tree:=/path/tree.xml _plugins:="[my_pkg/MyNodes]" ...   (docs/executor.md)
 // Exit status: 0 after a clean shutdown, 1 when it cannot start (the message says why).
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
+
+#include <atomic>
+#include <csignal>
 
 #include "executor_host.h"
 
+namespace
+{
+// Set by SIGINT / SIGTERM. roscpp's own SIGINT handler would shut ROS down before the host's
+// destructor could halt the running motion: its cancel and direct stop would go nowhere, and
+// the arm would stop only through the heartbeat's timeout.
+std::atomic<bool> g_stop_requested { false };
+
+void requestStop(int)
+{
+  g_stop_requested = true;
+}
+}  // namespace
+
 int main(int argc, char** argv)
 {
-  ros::init(argc, argv, "executor");
+  ros::init(argc, argv, "executor", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   int status = 0;
@@ -23,9 +42,17 @@ int main(int argc, char** argv)
       ROS_FATAL("executor '%s': cannot start: %s", ros::this_node::getName().c_str(), ex.what());
       status = 1;
     }
-    // One thread serves every callback: ticks, goals, the heartbeat.
-    if (status == 0)
-      ros::spin();
+    // One thread serves every callback: ticks, goals, the heartbeat. callAvailable waits on the
+    // queue (a callback runs as soon as it is queued); the timeout only bounds how late a stop
+    // request is seen.
+    ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
+    while (status == 0 && ros::ok() && !g_stop_requested)
+      queue.callAvailable(ros::WallDuration(0.05));
   }
+  // The host's destructor halted the tree (the arm's cancel and direct stop published) while
+  // ROS was still up; give the transport a moment to deliver them, then shut down.
+  if (status == 0)
+    ros::WallDuration(0.2).sleep();
+  ros::shutdown();
   return status;
 }

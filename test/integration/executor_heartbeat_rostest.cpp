@@ -1,5 +1,7 @@
 // Killing the standalone executor (SIGKILL: no shutdown code runs) during an arm motion: the
-// heartbeat stops, and the hardware nodelet stops the arm by itself (HEARTBEAT_LOST).
+// heartbeat stops, and the hardware nodelet stops the arm by itself (HEARTBEAT_LOST). With the
+// private parameter `signal: INT` (executor_sigint.test) it is stopped as Ctrl-C stops it
+// instead: the executor halts the motion itself before it leaves (PREEMPTED, not the heartbeat).
 #include <gtest/gtest.h>
 #include <ros/network.h>
 #include <ros/ros.h>
@@ -50,12 +52,17 @@ TEST(ExecutorHeartbeat, KillingTheStandaloneExecutorStopsTheArm)
   ros::WallDuration(1.0).sleep();  // about 0.12 rad into the motion
   ASSERT_GT(abt_test::armSpeed(joints.last()), 0.05) << "the arm does not move";
   const double joint1_at_kill = joints.last().position[0];
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  std::string signal_name = "KILL";
+  ros::NodeHandle("~").getParam("signal", signal_name);
+  const bool interrupt = signal_name == "INT";
+  ASSERT_EQ(::kill(pid, interrupt ? SIGINT : SIGKILL), 0);
 
-  // The hardware notices within its heartbeat timeout (0.3 s) and stops the arm.
+  // Killed, the hardware notices within its heartbeat timeout (0.3 s) and stops the arm;
+  // interrupted, the executor's own halt stops it first.
   ASSERT_TRUE(waitFor([&] { return arm_results.count() > 0; }, 3.0)) << "the arm's goal did not end";
   const auto ended = arm_results.last();
-  EXPECT_EQ(ended.result.error_code, adaptive_bt::ExecuteJointTrajectoryResult::HEARTBEAT_LOST)
+  EXPECT_EQ(ended.result.error_code, interrupt ? adaptive_bt::ExecuteJointTrajectoryResult::PREEMPTED
+                                               : adaptive_bt::ExecuteJointTrajectoryResult::HEARTBEAT_LOST)
       << ended.result.error_string;
   ros::WallDuration(0.5).sleep();
   const double joint1_stopped = joints.last().position[0];
