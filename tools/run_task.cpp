@@ -8,13 +8,15 @@
 // the strategy and runs the recovery first. --cancel cancels it S seconds (wall) after it was
 // accepted (default 0), to try the stop with recovery. Exit status: 0 the goal succeeded (with
 // --cancel: it was preempted after its recovery); 1 it failed, was rejected or preempted; 2 bad
-// arguments or no executor; 130 cancelled by Ctrl-C. The last line is SUCCESS, FAILURE or
+// arguments, no executor, or the executor gone for 5 s while the goal ran; 130 cancelled by
+// Ctrl-C. The last line is SUCCESS, FAILURE or
 // PREEMPTED, with the goal's report folder when the executor writes one:
 // "SUCCESS (report: DIR)".
 
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <map>
@@ -151,25 +153,34 @@ int main(int argc, char** argv)
   std::printf("run_task: goal: tree %s%s\n", goal.tree.empty() ? "(main)" : goal.tree.c_str(),
               goal.params.empty() ? "" : (", " + std::to_string(goal.params.size()) + " parameter(s)").c_str());
   std::fflush(stdout);
-  ros::WallTime active_at;
-  bool active = false;
+  // Written by the client's spin thread, read here.
+  std::atomic<double> active_at_s { -1.0 };
   client.sendGoal(
       goal, actionlib::SimpleActionClient<adaptive_bt::RunTaskAction>::SimpleDoneCallback(),
-      [&]
-      {
-        active = true;
-        active_at = ros::WallTime::now();
-      },
+      [&] { active_at_s = ros::WallTime::now().toSec(); },
       [&](const adaptive_bt::RunTaskFeedbackConstPtr& feedback) { printer.print(*feedback); });
 
   bool cancelled = false;
+  // An executor that died (or a lost connection) would leave the goal pending for ever.
+  constexpr double kServerLostAfterS = 5.0;
+  ros::WallTime server_seen = ros::WallTime::now();
   while (ros::ok())
   {
     const actionlib::SimpleClientGoalState state = client.getState();
     if (state.isDone())
       break;
+    if (client.isServerConnected())
+      server_seen = ros::WallTime::now();
+    else if ((ros::WallTime::now() - server_seen).toSec() > kServerLostAfterS)
+    {
+      std::fprintf(stderr,
+                   "run_task: the executor's %s went away %.0f s ago with the goal %s; its outcome is unknown\n",
+                   action.c_str(), kServerLostAfterS, state.toString().c_str());
+      return 2;
+    }
+    const double started_s = active_at_s;
     const bool timed_cancel =
-        cancel_after_s >= 0.0 && active && (ros::WallTime::now() - active_at).toSec() >= cancel_after_s;
+        cancel_after_s >= 0.0 && started_s >= 0.0 && ros::WallTime::now().toSec() - started_s >= cancel_after_s;
     if (!cancelled && (g_interrupts > 0 || timed_cancel))
     {
       std::printf(
