@@ -1,8 +1,10 @@
 // bench_reaction: the reaction latency of the stop path (issue 9 §2, docs/performance.md).
 //
-// Measures, per injected crossing, the time from the arrival at the executor of the joint-state
-// message whose reading completes a safety condition's debounce to the stop taking effect in the
-// hardware nodelet (the trajectory executor's stopTrajectory() has returned). The tree is in the
+// Measures, per injected crossing, the time from the publication of the joint-state message
+// whose reading completes a safety condition's debounce (the sensor's side: the transport and
+// the executor's callback queue included) to the stop taking effect in the hardware nodelet
+// (the trajectory executor's stopTrajectory() has returned); and, as a breakdown, from that
+// message's arrival in the executor's joint-state callback. The tree is in the
 // loop: an adaptive task whose strategy is a long arm motion, guarded by EffortLimitCondition;
 // each crossing fires the condition, the strategy is halted in that tick, the executor sends
 // the direct stop (arm/stop) and the arm action's cancel, and the next attempt re-arms the
@@ -14,10 +16,11 @@
 // executor's ~joint_states_topic), at the hardware's sensor period: effort below the limit,
 // then, from a random phase on, above it until the stop has come back. The stop names the
 // reading it answered, which must be at least the `debounce_samples`-th one over the limit (it
-// is later when the executor's queue dropped a reading: counted as fired late). Both ends stamp on
-// CLOCK_MONOTONIC: the executor when the reading arrives (carried in the ArmStop message), the
-// hardware when the stop took effect (in its ArmStopApplied answer); nothing is logged on the
-// path and the figures are collected from those answers.
+// is later when the executor's queue dropped a reading: counted as fired late). Every end stamps
+// on CLOCK_MONOTONIC: this program when it publishes a reading over the limit, the executor when
+// the reading arrives (carried in the ArmStop message), the hardware when the stop took effect
+// (in its ArmStopApplied answer); nothing is logged on the path and the figures are collected
+// from those stamps.
 //
 //   bench_reaction [--crossings N] [--separate-process] [--seed S] [--debounce N]
 //                  [--real-time-factor R] [--port P]
@@ -57,6 +60,21 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+uint64_t monotonicNs()
+{
+  // steady_clock is CLOCK_MONOTONIC on Linux, as the executor's and the hardware's stamps.
+  return uint64_t(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count());
+}
+
+/// A reading over the limit: its header stamp, and when it was published (CLOCK_MONOTONIC ns).
+struct OverReading
+{
+  ros::Time stamp;
+  uint64_t published_ns = 0;
+};
 
 struct Options
 {
@@ -269,7 +287,7 @@ public:
     phase_pending_ = true;
   }
   /// Readings are below the limit again; returns the stamps of the crossing's readings.
-  std::vector<ros::Time> endCrossing()
+  std::vector<OverReading> endCrossing()
   {
     std::lock_guard<std::mutex> lock(mutex_);
     crossing_ = false;
@@ -306,7 +324,9 @@ private:
         if (crossing_)
         {
           msg->effort[joint1_] = kOverLimitNm;
-          over_stamps_.push_back(stamp);
+          // Stamped before the publish: in one manager the executor's callback can run (and
+          // the stop come back) before publish() returns.
+          over_stamps_.push_back({ stamp, monotonicNs() });
         }
       }
       pub_.publish(msg);  // never touched again
@@ -321,9 +341,9 @@ private:
   std::atomic<bool> running_ { true };
   std::thread thread_;
   std::mutex mutex_;
-  bool crossing_ = false;               // under mutex_
-  bool phase_pending_ = false;          // under mutex_
-  std::vector<ros::Time> over_stamps_;  // under mutex_: the crossing's readings so far
+  bool crossing_ = false;                 // under mutex_
+  bool phase_pending_ = false;            // under mutex_
+  std::vector<OverReading> over_stamps_;  // under mutex_: the crossing's readings so far
 };
 
 template <class Predicate>
@@ -435,7 +455,8 @@ int main(int argc, char** argv)
 
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_int_distribution<int> whole_periods(0, 3);
-  std::vector<double> reaction_us;
+  std::vector<double> reaction_us, callback_us;
+  callback_us.reserve(size_t(options.crossings));
   reaction_us.reserve(size_t(options.crossings));
   int by_direct = 0, by_cancel = 0, unmeasured = 0, late = 0;
   const std::string load_before = loadAverage();
@@ -476,12 +497,13 @@ int main(int argc, char** argv)
                                       }
                                     return false;
                                   });
-    const std::vector<ros::Time> over = stream.endCrossing();
+    const std::vector<OverReading> over = stream.endCrossing();
     if (!answered)
       fail("crossing " + k + ": no stop came back within " + std::to_string(kStopTimeoutS) + " s after " +
            std::to_string(over.size()) + " readings over the limit (is the hardware subscribed to arm/stop? run_task " +
            run_task.getState().toString() + ")");
-    const auto named = std::find(over.begin(), over.end(), a->stop.reading_stamp);
+    const auto named =
+        std::find_if(over.begin(), over.end(), [&](const OverReading& r) { return r.stamp == a->stop.reading_stamp; });
     if (named == over.end())
       fail("crossing " + k + ": the stop names the reading at " + std::to_string(a->stop.reading_stamp.toSec()) +
            " s, which was not over the limit");
@@ -497,7 +519,8 @@ int main(int argc, char** argv)
     if (position > options.debounce_samples)
       ++late;  // the executor did not see every reading (its queue dropped one)
     (a->stopped_by == adaptive_bt::ArmStopApplied::DIRECT ? by_direct : by_cancel)++;
-    reaction_us.push_back(double(int64_t(a->stopped_ns) - int64_t(a->stop.reading_arrival_ns)) * 1e-3);
+    reaction_us.push_back(double(int64_t(a->stopped_ns) - int64_t(named->published_ns)) * 1e-3);
+    callback_us.push_back(double(int64_t(a->stopped_ns) - int64_t(a->stop.reading_arrival_ns)) * 1e-3);
   }
   const double bench_s = std::chrono::duration<double>(Clock::now() - bench_start).count();
   const std::string load_after = loadAverage();
@@ -518,6 +541,13 @@ int main(int argc, char** argv)
   std::printf("reaction_us_p50 %.1f\n", p50);
   std::printf("reaction_us_p99 %.1f\n", p99);
   std::printf("reaction_us_max %.1f\n", max);
+  // The breakdown: from the reading's arrival in the executor's callback (the transport of the
+  // reading and its wait in the executor's callback queue left out).
+  std::vector<double> from_callback = callback_us;
+  std::sort(from_callback.begin(), from_callback.end());
+  std::printf("callback_to_stop_us_p50 %.1f\n", percentile(from_callback, 0.50));
+  std::printf("callback_to_stop_us_p99 %.1f\n", percentile(from_callback, 0.99));
+  std::printf("callback_to_stop_us_max %.1f\n", from_callback.back());
   std::printf("debounce_samples %d\n", options.debounce_samples);
   std::printf("debounce_periods %d\n", options.debounce_samples - 1);
   std::printf("filter_periods 0\n");
