@@ -597,8 +597,9 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR} --rtf 3 --port 11511 --fresh-experience
       --experience ${CMAKE_BINARY_DIR}/ros_home/run_demo_ci.db --task-timeout 240)
     # The two real runs (simulation, perception, planning, the executor at 2-3x real time) run
-    # alone: beside another rostest on 2 cores their joint states went stale (the wrist tree's
-    # stale_after_s is 0.25 s of ROS time, 83 ms of wall time at 3x) and every attempt failed.
+    # alone: in a clean-clone CI run beside other load (a benchmark, the other tests) on 2 cores
+    # their joint states went stale (the wrist tree's stale_after_s is 0.25 s of ROS time, 83 ms
+    # of wall time at 3x) and every attempt failed.
     set_tests_properties(run_demo_ci_test PROPERTIES TIMEOUT 420 RUN_SERIAL TRUE
       ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_run_task.test PROPERTIES RUN_SERIAL TRUE)
