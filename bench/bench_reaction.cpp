@@ -456,6 +456,11 @@ int main(int argc, char** argv)
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_int_distribution<int> whole_periods(0, 3);
   std::vector<double> reaction_us, callback_us;
+  // The breakdown of the path, for the directly stopped crossings: the reading's transport and
+  // wait for the executor's thread; the tick up to the stop's publication; the stop's transport
+  // and wait for a hardware thread; the wait for the hardware's lock (a control step in
+  // progress); stopTrajectory() itself.
+  std::vector<double> to_callback_us, tick_us, to_hardware_us, lock_wait_us, stop_call_us;
   callback_us.reserve(size_t(options.crossings));
   reaction_us.reserve(size_t(options.crossings));
   int by_direct = 0, by_cancel = 0, unmeasured = 0, late = 0, stopped_otherwise = 0;
@@ -529,6 +534,15 @@ int main(int argc, char** argv)
     (a->stopped_by == adaptive_bt::ArmStopApplied::DIRECT ? by_direct : by_cancel)++;
     reaction_us.push_back(double(int64_t(a->stopped_ns) - int64_t(named->published_ns)) * 1e-3);
     callback_us.push_back(double(int64_t(a->stopped_ns) - int64_t(a->stop.reading_arrival_ns)) * 1e-3);
+    if (a->stopped_by == adaptive_bt::ArmStopApplied::DIRECT && position == options.debounce_samples)
+    {
+      const auto us = [](uint64_t from, uint64_t to) { return double(int64_t(to) - int64_t(from)) * 1e-3; };
+      to_callback_us.push_back(us(named->published_ns, a->stop.reading_arrival_ns));
+      tick_us.push_back(us(a->stop.reading_arrival_ns, a->stop.published_ns));
+      to_hardware_us.push_back(us(a->stop.published_ns, a->received_ns));
+      lock_wait_us.push_back(us(a->received_ns, a->locked_ns));
+      stop_call_us.push_back(us(a->locked_ns, a->stopped_ns));
+    }
   }
   const double bench_s = std::chrono::duration<double>(Clock::now() - bench_start).count();
   const std::string load_after = loadAverage();
@@ -557,6 +571,19 @@ int main(int argc, char** argv)
   std::printf("callback_to_stop_us_p50 %.1f\n", percentile(from_callback, 0.50));
   std::printf("callback_to_stop_us_p99 %.1f\n", percentile(from_callback, 0.99));
   std::printf("callback_to_stop_us_max %.1f\n", from_callback.back());
+  const auto breakdown = [](const char* name, std::vector<double> v)
+  {
+    if (v.empty())
+      return;
+    std::sort(v.begin(), v.end());
+    std::printf("%s_us_p50 %.1f\n%s_us_p99 %.1f\n%s_us_max %.1f\n", name, percentile(v, 0.50), name,
+                percentile(v, 0.99), name, v.back());
+  };
+  breakdown("reading_to_executor", to_callback_us);
+  breakdown("executor_tick_to_stop_publish", tick_us);
+  breakdown("stop_to_hardware_callback", to_hardware_us);
+  breakdown("hardware_lock_wait", lock_wait_us);
+  breakdown("stop_trajectory_call", stop_call_us);
   std::printf("debounce_samples %d\n", options.debounce_samples);
   std::printf("debounce_periods %d\n", options.debounce_samples - 1);
   std::printf("filter_periods 0\n");

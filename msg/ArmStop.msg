@@ -5,3 +5,4 @@
 Header header                 # stamp: ROS time when the executor issued the stop
 time reading_stamp            # the header stamp of the latest joint state the executor had
 uint64 reading_arrival_ns     # CLOCK_MONOTONIC (ns) when that joint state reached the executor
+uint64 published_ns           # CLOCK_MONOTONIC (ns) just before the executor published this stop

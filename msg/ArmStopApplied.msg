@@ -6,4 +6,6 @@ uint8 DIRECT=1    # this direct stop stopped the motion
 uint8 CANCEL=2    # the arm action's cancel had stopped it already, after the reading arrived
 uint8 stopped_by
 ArmStop stop                  # the direct stop answered
+uint64 received_ns            # CLOCK_MONOTONIC (ns) when the stop's callback began in the hardware nodelet
+uint64 locked_ns              # CLOCK_MONOTONIC (ns) when that callback had the hardware's lock (after any step in progress)
 uint64 stopped_ns             # CLOCK_MONOTONIC (ns) when stopTrajectory() returned (0 for NONE)

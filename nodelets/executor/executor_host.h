@@ -64,6 +64,8 @@ public:
   ExecutorHost& operator=(const ExecutorHost&) = delete;
 
   void start();
+  /// The parameters start() read (defaults before it).
+  const ExecutorParameters& parameters() const { return params_; }
 
 private:
   using Server = actionlib::ActionServer<adaptive_bt::RunTaskAction>;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <csignal>
 
+#include "adaptive_bt/nodelets/callback_thread.h"
 #include "executor_host.h"
 
 namespace
@@ -46,6 +47,13 @@ int main(int argc, char** argv)
     // queue (a callback runs as soon as it is queued); the timeout only bounds how late a stop
     // request is seen.
     ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
+    if (status == 0)
+    {
+      const std::string refused =
+          adaptive_bt::nodelets::setFifoPriority(pthread_self(), host.parameters().tick_thread_priority);
+      if (!refused.empty())
+        ROS_WARN("executor '%s': ~tick_thread_priority: %s", ros::this_node::getName().c_str(), refused.c_str());
+    }
     while (status == 0 && ros::ok() && !g_stop_requested)
       queue.callAvailable(ros::WallDuration(0.05));
   }

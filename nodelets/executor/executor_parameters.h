@@ -30,6 +30,9 @@ struct ExecutorParameters
   double min_tick_rate_hz = 50.0;   ///< ~min_tick_rate_hz: ticks without joint states
   double heartbeat_rate_hz = 20.0;  ///< ~heartbeat_rate_hz
   double status_rate_hz = 10.0;     ///< ~status_rate_hz: ~status with the headroom
+  /// ~tick_thread_priority: 0 (default scheduling), or 1-99 for SCHED_FIFO on the thread that
+  /// ticks (needs CAP_SYS_NICE or an rtprio limit; refused, it warns and goes on).
+  int tick_thread_priority = 0;
   std::vector<ProviderSpec> resource_providers;  ///< ~resource_providers
   // Where the hardware is (resolved in the executor's namespace).
   std::string joint_states_topic = "joint_states";

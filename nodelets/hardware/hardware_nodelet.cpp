@@ -65,6 +65,7 @@
 #include "adaptive_bt/GripperCommandAction.h"
 #include "adaptive_bt/HardwareFault.h"
 #include "adaptive_bt/NavigateBaseAction.h"
+#include "adaptive_bt/nodelets/callback_thread.h"
 #include "backend_error.h"
 #include "goal_slot.h"
 #include "sim_hardware.h"
@@ -106,6 +107,10 @@ class HardwareNodelet : public nodelet::Nodelet
 public:
   ~HardwareNodelet() override
   {
+    // First: no arm callback may run while the rest goes (the arm action and the stop are
+    // destroyed before the thread's queue, by member order).
+    if (arm_callbacks_)
+      arm_callbacks_->stop();
     running_ = false;
     if (thread_.joinable())
       thread_.join();
@@ -186,6 +191,15 @@ private:
     pnh.param("tf_rate_hz", tf_rate_hz_, 100.0);
     pnh.param("heartbeat_timeout_s", heartbeat_timeout_s_, 0.5);
     pnh.param("require_heartbeat", require_heartbeat_, true);
+    int arm_thread_priority = 0;
+    pnh.param("arm_thread_priority", arm_thread_priority, 0);
+    if (arm_thread_priority < 0 || arm_thread_priority > 99)
+    {
+      NODELET_FATAL("hardware nodelet: ~arm_thread_priority is %d; it must be 0 (default scheduling) or a "
+                    "SCHED_FIFO priority 1-99",
+                    arm_thread_priority);
+      return;
+    }
     if (!(real_time_factor_ > 0.0) || !(tf_rate_hz_ > 0.0) || tf_rate_hz_ > 100.0 || !(heartbeat_timeout_s_ > 0.0))
     {
       NODELET_FATAL("hardware nodelet: need real_time_factor > 0, 0 < tf_rate_hz <= 100, heartbeat_timeout_s > 0");
@@ -249,11 +263,15 @@ private:
     }
     heartbeat_sub_ = nh.subscribe("heartbeat", 10, &HardwareNodelet::heartbeatCb, this);
     arm_stops_pub_ = pnh.advertise<adaptive_bt::ArmStopApplied>("arm_stops", 100);
-    // On the queue of the arm action's callbacks: in one manager the executor's stop and the
-    // cancel it sends right after arrive here in that order.
-    arm_stop_sub_ = nh.subscribe("arm/stop", 10, &HardwareNodelet::armStopCb, this, ros::TransportHints().tcpNoDelay());
+    // The direct stop and the arm action on a thread of their own (callback_thread.h: one
+    // wake-up from the executor's publish instead of the manager's two), in arrival order: in
+    // one manager the executor's stop and the cancel it sends right after arrive in that order.
+    arm_callbacks_ = std::make_unique<CallbackThread>("hardware_arm");
+    ros::NodeHandle arm_nh = arm_callbacks_->handle(nh);
+    arm_stop_sub_ =
+        arm_nh.subscribe("arm/stop", 10, &HardwareNodelet::armStopCb, this, ros::TransportHints().tcpNoDelay());
     trajectory_server_ = std::make_unique<TrajectoryServer>(
-        nh, "arm/execute_trajectory", [this](TrajectoryServer::GoalHandle gh) { trajectoryGoalCb(gh); },
+        arm_nh, "arm/execute_trajectory", [this](TrajectoryServer::GoalHandle gh) { trajectoryGoalCb(gh); },
         [this](TrajectoryServer::GoalHandle gh) { trajectoryCancelCb(gh); }, false);
     gripper_server_ = std::make_unique<GripperServer>(
         nh, "gripper/command", [this](GripperServer::GoalHandle gh) { gripperGoalCb(gh); },
@@ -262,6 +280,9 @@ private:
         nh, "base/navigate", [this](NavigateServer::GoalHandle gh) { navigateGoalCb(gh); },
         [this](NavigateServer::GoalHandle gh) { navigateCancelCb(gh); }, false);
     trajectory_server_->start();
+    const std::string refused = arm_callbacks_->start(arm_thread_priority);
+    if (!refused.empty())
+      NODELET_WARN("hardware nodelet: ~arm_thread_priority: %s", refused.c_str());
     gripper_server_->start();
     navigate_server_->start();
     last_heartbeat_ = std::chrono::steady_clock::now();
@@ -413,8 +434,10 @@ private:
     static const std::string kStopped = "stopped: the executor's direct stop";
     Outbox outbox;
     adaptive_bt::ArmStopAppliedPtr applied(new adaptive_bt::ArmStopApplied);
+    applied->received_ns = monotonicNs();
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      applied->locked_ns = monotonicNs();
       if (!fault_ && trajectory_.hasActive() && trajectory_goal_sent_ < stop->header.stamp)
         try
         {
@@ -986,6 +1009,7 @@ private:
   bool require_heartbeat_ = true;
 
   ros::Publisher joint_pub_, clock_pub_, fault_pub_, damage_pub_;
+  std::unique_ptr<CallbackThread> arm_callbacks_;  // serves arm_stop_sub_ and trajectory_server_
   ros::Subscriber heartbeat_sub_, arm_stop_sub_;
   ros::Publisher arm_stops_pub_;
   ros::ServiceServer reset_service_;
