@@ -23,7 +23,15 @@
 // from those stamps.
 //
 //   bench_reaction [--crossings N] [--separate-process] [--seed S] [--debounce N]
-//                  [--real-time-factor R] [--port P]
+//                  [--real-time-factor R] [--port P] [--thread-priority 0-99] [--busy-cpus]
+//
+// --thread-priority P runs the executor's tick thread and the hardware's arm thread at
+// SCHED_FIFO P (~tick_thread_priority, ~arm_thread_priority; needs CAP_SYS_NICE, else they warn
+// and keep the default scheduling); 0, the default, leaves both to the default scheduler.
+// --busy-cpus runs one SCHED_IDLE spinner per core for the whole bench, so no core ever goes
+// idle: a stand-in for a kernel booted with idle=poll (on these VMs a wake-up of an idle vCPU,
+// which halts, is what makes the tail; docs/performance.md). SCHED_IDLE runs only when nothing
+// else wants the core, so the spinners take no time from the path.
 //
 // It starts its own rosmaster on a free port (so a running roscore is not disturbed) and needs
 // the package on ROS_PACKAGE_PATH and the devel space on CMAKE_PREFIX_PATH (`make bench-reaction`
@@ -35,6 +43,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <signal.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,6 +55,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <random>
@@ -83,7 +93,9 @@ struct Options
   uint64_t seed = 1;
   int debounce_samples = 2;
   double real_time_factor = 1.0;
-  int port = 0;  // 0: chosen from the process id
+  int port = 0;             // 0: chosen from the process id
+  int thread_priority = 0;  // SCHED_FIFO for the tick and arm threads; 0: default scheduling
+  bool busy_cpus = false;   // keep every core out of idle with SCHED_IDLE spinners
 };
 
 const double kSensorPeriodS = 0.002;    // the hardware's control period: 500 Hz of ROS time
@@ -129,20 +141,27 @@ Options parse(int argc, char** argv)
         o.real_time_factor = std::stod(value("--real-time-factor"));
       else if (a == "--port")
         o.port = std::stoi(value("--port"));
+      else if (a == "--thread-priority")
+        o.thread_priority = std::stoi(value("--thread-priority"));
+      else if (a == "--busy-cpus")
+        o.busy_cpus = true;
       else if (a.rfind("__", 0) == 0 || a.find(":=") != std::string::npos)
         continue;  // ROS remapping arguments
       else
         fail("unknown argument '" + a +
              "'; usage: bench_reaction [--crossings N] [--separate-process] [--seed S] [--debounce N] "
-             "[--real-time-factor R] [--port P]");
+             "[--real-time-factor R] [--port P] [--thread-priority 0-99] [--busy-cpus]");
     }
     catch (const std::logic_error&)
     {
       fail("argument " + a + ": '" + argv[i] + "' is not a number");
     }
   }
-  if (o.crossings < 1 || o.debounce_samples < 1 || !(o.real_time_factor > 0.0) || o.port < 0 || o.port > 65535)
-    fail("need --crossings >= 1, --debounce >= 1, --real-time-factor > 0 and 0 <= --port <= 65535");
+  if (o.crossings < 1 || o.debounce_samples < 1 || !(o.real_time_factor > 0.0) || o.port < 0 || o.port > 65535 ||
+      o.thread_priority < 0 || o.thread_priority > 99)
+    fail(
+        "need --crossings >= 1, --debounce >= 1, --real-time-factor > 0, 0 <= --port <= 65535 and 0 <= "
+        "--thread-priority <= 99");
   if (o.port == 0)
     o.port = 20000 + int(getpid() % 20000);
   return o;
@@ -172,6 +191,28 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log_path)
     argv.push_back(nullptr);
     execvp(argv[0], argv.data());
     _exit(127);
+  }
+  return pid;
+}
+
+/// A child that spins at SCHED_IDLE until this process dies (--busy-cpus).
+pid_t spawnIdleSpinner()
+{
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0)
+    fail("cannot fork a spinner for --busy-cpus");
+  if (pid == 0)
+  {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent)
+      _exit(1);
+    sched_param none {};
+    if (sched_setscheduler(0, SCHED_IDLE, &none) != 0)
+      _exit(2);
+    for (volatile uint64_t spins = 0;; spins = spins + 1)
+    {
+    }
   }
   return pid;
 }
@@ -369,6 +410,11 @@ int main(int argc, char** argv)
   const pid_t master = spawn({ "rosmaster", "--core", "-p", std::to_string(options.port) }, dir + "/rosmaster.log");
   pid_t executor_process = 0;
 
+  std::vector<pid_t> spinners;
+  if (options.busy_cpus)
+    for (unsigned k = 0; k < std::max(1u, std::thread::hardware_concurrency()); ++k)
+      spinners.push_back(spawnIdleSpinner());
+
   ros::init(argc, argv, "bench_reaction", ros::init_options::NoSigintHandler);
   const Clock::time_point master_deadline = Clock::now() + std::chrono::seconds(20);
   while (!ros::master::check())
@@ -380,6 +426,8 @@ int main(int argc, char** argv)
   ros::param::set("/use_sim_time", true);
   ros::param::set("/hardware/scene", std::string(ABT_SOURCE_DIR) + "/config/scenes/needle_valve.yaml");
   ros::param::set("/hardware/real_time_factor", options.real_time_factor);
+  ros::param::set("/hardware/arm_thread_priority", options.thread_priority);
+  ros::param::set("/executor/tick_thread_priority", options.thread_priority);
 
   ros::NodeHandle nh;
   Shared shared;
@@ -589,6 +637,8 @@ int main(int argc, char** argv)
   std::printf("filter_periods 0\n");
   std::printf("sensor_period_ms %.1f\n", kSensorPeriodS * 1e3);
   std::printf("real_time_factor %.2f\n", options.real_time_factor);
+  std::printf("thread_priority %d\n", options.thread_priority);
+  std::printf("busy_cpus %s\n", options.busy_cpus ? "yes (one SCHED_IDLE spinner per core)" : "no");
   std::printf(
       "also_running hardware control loop (simulator, joint_states, /clock, tf 100 Hz), executor timers "
       "(heartbeat 20 Hz, min-rate tick 50 Hz, status 10 Hz), per attempt: selection, SQLite :memory: commit, "
@@ -603,6 +653,17 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "bench_reaction: the figures are not sane (p50 %.1f, p99 %.1f, max %.1f µs)\n", p50, p99, max);
   run_task.cancelGoal();
   stop(executor_process);
+  for (pid_t spinner : spinners)
+  {
+    kill(spinner, SIGKILL);
+    waitpid(spinner, nullptr, 0);
+  }
+  if (sane)
+  {
+    // Its logs matter only when something failed (fail() leaves the directory for them).
+    stop(master);
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
   std::_Exit(sane ? 0 : 1);  // the manager's threads are left to the process's end; the master dies with us
-  (void)master;
 }

@@ -164,7 +164,8 @@ int stats(SqliteExperienceStore& store)
           "SELECT a.task, a.strategy, count(*), sum(COALESCE(acc.counted, 0)), "
           "sum((SELECT count(*) FROM samples s WHERE s.attempt_id = a.id)), avg(a.duration_s), "
           "sum(a.outcome = 'task_complete'), sum(a.outcome = 'condition_fired'), sum(a.outcome = 'strategy_finished'), "
-          "sum(a.outcome = 'strategy_failed'), sum(a.outcome = 'halted'), sum(a.state_known = 0) "
+          "sum(a.outcome = 'strategy_failed'), sum(a.outcome = 'halted'), sum(a.state_known = 0), "
+          "sum(a.outcome = 'sensor_fault') "
           "FROM attempts a LEFT JOIN attempt_accounting acc ON acc.attempt_id = a.id "
           "GROUP BY a.task, a.strategy ORDER BY a.task, a.strategy");
   while (q.next())
@@ -173,7 +174,8 @@ int stats(SqliteExperienceStore& store)
               << q.i(3) << " counted" << (q.i(11) > 0 ? ", " + std::to_string(q.i(11)) + " of unknown state" : "")
               << "), " << q.i(4) << " samples, mean " << formatRounded(q.d(5)) << " s; "
               << "task_complete " << q.i(6) << ", condition_fired " << q.i(7) << ", strategy_finished " << q.i(8)
-              << ", strategy_failed " << q.i(9) << ", halted " << q.i(10) << "\n";
+              << ", strategy_failed " << q.i(9) << ", halted " << q.i(10)
+              << (q.i(12) > 0 ? ", sensor_fault " + std::to_string(q.i(12)) : std::string()) << "\n";
   }
   {
     Query c(db,

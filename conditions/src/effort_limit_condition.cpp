@@ -22,10 +22,11 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
     return {};
   const JointStateReading& r = joints_->latest();
   if (!r.received())
-    return { false, "no joint state received yet" };
+    return { false, "no joint state received yet", true };
   if (ctx.now_s - r.stamp_s > stale_after_s_)
     return { false, "joint state is stale: " + formatRounded(ctx.now_s - r.stamp_s) + " s old (limit " +
-                        formatRounded(stale_after_s_) + " s)" };
+                        formatRounded(stale_after_s_) + " s)",
+             true };
   const auto& limits = ctx.active_strategy->effortLimits();
   if (indexed_strategy_ != ctx.active_strategy)
   {
@@ -42,10 +43,10 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
   for (size_t k = 0; k < limits.size(); ++k)
   {
     if (index[k] < 0)
-      return { false, "joint '" + limits[k].joint + "' is missing from the joint state" };
+      return { false, "joint '" + limits[k].joint + "' is missing from the joint state", true };
     const double effort = JointIndexMap::valueAt(r.effort_nm, index[k]);
     if (!std::isfinite(effort))
-      return { false, "joint '" + limits[k].joint + "' reports a non-finite effort" };
+      return { false, "joint '" + limits[k].joint + "' reports a non-finite effort", true };
     if (std::fabs(effort) > limits[k].limit_nm)
     {
       if (new_reading)

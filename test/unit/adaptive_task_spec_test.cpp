@@ -121,6 +121,7 @@ TEST(AdaptiveTaskSpec, ParseReadsEveryAttributeAndChild)
   EXPECT_DOUBLE_EQ(s.state_window_lo, -0.3);
   EXPECT_DOUBLE_EQ(s.state_window_hi, 0.3);
   EXPECT_DOUBLE_EQ(s.state_bin_width, 0.02);
+  EXPECT_DOUBLE_EQ(s.sensor_timeout_s, 2.0);  // the default
   ASSERT_TRUE(s.selector && s.estimator);
   EXPECT_EQ(*s.selector->type, "adaptive_bt/CostMinimizingSelector");
   EXPECT_EQ(s.estimator->params.at("mode"), "tighten");
@@ -200,7 +201,7 @@ TEST(AdaptiveTaskValidation, ReportsEveryProblemAtOnce)
   dir.instances[{ PluginKind::CONDITION, "effort" }] = { "adaptive_bt/EffortLimitCondition", {} };
   dir.instances[{ PluginKind::STRATEGY, "low" }] = { "pkg/Twist", { { "speed", "2" } } };
   const auto spec = parseAdaptiveTask(taskElement(R"(<AdaptiveTask name="t" max_attempts="0" state_bin_width="0"
-      state_window="1;-1">
+      sensor_timeout_s="-1" state_window="1;-1">
     <Strategy name="low" type="pkg/Twist" speed="1"/>
     <Strategy name="low" type="pkg/Twist"/>
     <Strategy name="mystery"/>
@@ -211,6 +212,7 @@ TEST(AdaptiveTaskValidation, ReportsEveryProblemAtOnce)
   EXPECT_THAT(
       messages(validateAdaptiveTask(spec, dir)),
       ElementsAre(HasSubstr("max_attempts must be at least 1, found 0"),
+                  HasSubstr("sensor_timeout_s must be a number >= 0 (seconds), found -1"),
                   HasSubstr("state_bin_width must be a positive number, found 0"),
                   HasSubstr("state_window must be 's_L;s_U' with s_L <= s_U, found 1;-1"),
                   HasSubstr("names no selector"), HasSubstr("task.xml:4: strategy 'low' is listed twice"),

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 
 #include "adaptive_bt/adaptive_runtime.h"
@@ -84,6 +85,8 @@ struct Harness
   std::unique_ptr<AdaptiveRuntime> runtime;
   std::vector<RuntimeEvent> events;
   std::shared_ptr<ValveOpenedCondition> opened;
+  /// Called before each step of run() (a test's fault injection).
+  std::function<void()> before_step;
 
   explicit Harness(std::shared_ptr<ExperienceStore> s = std::make_shared<SqliteExperienceStore>(":memory:"))
       : store(std::move(s))
@@ -127,6 +130,8 @@ struct Harness
   {
     for (int i = 0; i < max_ticks; ++i)
     {
+      if (before_step)
+        before_step();
       world->tick++;
       world->step(dt_s);
       clock->advance(std::chrono::duration_cast<Clock::Duration>(std::chrono::duration<double>(dt_s)));
@@ -417,6 +422,88 @@ TEST(AdaptiveTask, StrategyConditionHaltsTheStrategyInTheSameTickAndRecoveryRuns
   // The attempt ended by the condition holds the sample that showed the spike.
   const auto& attempts = h.runtime->report("tighten")->attempts;
   EXPECT_EQ(attempts.front().record.ended_by, "effort_limit");
+}
+
+// A joint-state stream that stops for a while mid-attempt (a loaded machine, a sensor glitch):
+// the strategy is stopped in that tick, but the attempt is a sensor fault — not counted, not a
+// reason to switch strategy — and no attempt starts until the readings are fresh again.
+TEST(AdaptiveTask, AStaleSensorStopsTheStrategyAndTheNextAttemptWaitsForFreshReadings)
+{
+  Harness h;
+  h.world->theta_rad = 1.0;
+  Tree tree = h.factory->createTreeFromText(valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque));
+  // Frozen for 1.2 s of readings, from 0.4 s into the first attempt (stale after 0.5 s).
+  double frozen_at_s = -1.0, thawed_at_s = -1.0;
+  int frozen_tick = -1;
+  h.before_step = [&]
+  {
+    const bool selected = std::any_of(h.events.begin(), h.events.end(), [](const RuntimeEvent& e)
+                                      { return e.type == RuntimeEvent::Type::STRATEGY_SELECTED; });
+    if (selected && frozen_at_s < 0 && h.world->twisting && h.world->now_s > 0.4)
+    {
+      frozen_at_s = h.world->now_s;
+      frozen_tick = h.world->tick + 1;  // the first step that publishes nothing
+      h.world->readings_frozen = true;
+    }
+    if (frozen_at_s >= 0 && thawed_at_s < 0 && h.world->now_s >= frozen_at_s + 1.2)
+    {
+      thawed_at_s = h.world->now_s;
+      h.world->readings_frozen = false;
+    }
+  };
+  ASSERT_EQ(h.run(tree), NodeStatus::SUCCESS);
+  ASSERT_GT(thawed_at_s, 0.0);
+  const auto& attempts = h.runtime->report("tighten")->attempts;
+  ASSERT_GE(attempts.size(), 2u);
+  const AttemptRecord& fault = attempts[0].record;
+  EXPECT_EQ(fault.outcome, AttemptOutcome::SENSOR_FAULT);
+  EXPECT_EQ(fault.cause, ReattemptCause::NOT_COUNTED);
+  EXPECT_EQ(fault.ended_by, "effort_limit");
+  EXPECT_THAT(fault.reason, HasSubstr("joint state is stale"));
+  EXPECT_FALSE(attempts[0].counted);
+  // Halted in the tick the reading went stale (more than 0.5 s = 25 steps after the freeze),
+  // not when it came back.
+  const auto& log = h.world->log;
+  const auto halt = std::find_if(log.begin(), log.end(), [](const std::string& e)
+                                 { return e.rfind("halt(low_torque)@", 0) == 0; });
+  ASSERT_NE(halt, log.end());
+  EXPECT_NEAR(std::stoi(halt->substr(halt->find('@') + 1)) - frozen_tick, 25, 1) << *halt;
+  // The same strategy again (a sensor fault rules nothing out), once the readings were fresh.
+  EXPECT_EQ(attempts[1].record.strategy, "low_torque");
+  EXPECT_GE(attempts[1].record.started_at_s, thawed_at_s);
+  for (const auto& a : attempts)
+    if (&a != &attempts[0])
+      EXPECT_NE(a.record.outcome, AttemptOutcome::SENSOR_FAULT);
+}
+
+// A stream that never comes back ends the task after sensor_timeout_s with one sensor-fault
+// attempt, instead of burning the counted attempts in as many ticks.
+TEST(AdaptiveTask, AStreamThatDoesNotComeBackEndsTheTaskAfterTheSensorTimeout)
+{
+  Harness h;
+  h.world->theta_rad = 1.0;
+  std::string xml = valveTask("tighten", "tighten", std::string(kLowTorque) + kHighTorque);
+  xml = replaceAll(xml, "<AdaptiveTask name=\"tighten\"", "<AdaptiveTask name=\"tighten\" sensor_timeout_s=\"1.5\"");
+  Tree tree = h.factory->createTreeFromText(xml);
+  double frozen_at_s = -1.0;
+  h.before_step = [&]
+  {
+    if (frozen_at_s < 0 && h.world->twisting && h.world->now_s > 0.4)
+    {
+      frozen_at_s = h.world->now_s;
+      h.world->readings_frozen = true;
+    }
+  };
+  ASSERT_EQ(h.run(tree, 2000), NodeStatus::FAILURE);
+  const TaskReport& r = *h.runtime->report("tighten");
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_EQ(r.attempts[0].record.outcome, AttemptOutcome::SENSOR_FAULT);
+  EXPECT_EQ(r.counted_attempts, 0);
+  EXPECT_THAT(r.exit_reason, HasSubstr("condition 'effort_limit' could not judge for 1.5 s"));
+  EXPECT_THAT(r.exit_reason, HasSubstr("joint state is stale"));
+  // Ended 1.5 s after the fault (stale 0.5 s after the freeze), within a tick or two.
+  EXPECT_NEAR(r.end_s - (frozen_at_s + 0.5), 1.5, 0.1);
+  EXPECT_EQ(h.world->damage_events, 0);
 }
 
 TEST(AdaptiveTask, ExpandsToTheArchitectureShape)

@@ -115,6 +115,31 @@ TEST(EffortLimitCondition, NoDataIsNotSafe)
   EXPECT_THAT(limit.check(f.context(0.0)).reason, HasSubstr("no joint state received yet"));
 }
 
+// What cannot be judged is a sensor fault (not counted, not learned from); a reading over the
+// limit is the strategy's.
+TEST(EffortLimitCondition, UnusableDataIsASensorFaultAnEffortOverTheLimitIsNot)
+{
+  Fixture f;
+  conditions::EffortLimitCondition limit;
+  limit.initialize("limit", "adaptive_bt/EffortLimitCondition", params({ { "stale_after_s", "0.1" } }), f.resources);
+  f.stream->r.stamp_s = -1.0;
+  EXPECT_TRUE(limit.check(f.context(0.0)).sensor_fault);  // nothing received
+  f.stream->publish(0.0, 1.0);
+  const ConditionResult stale = limit.check(f.context(0.5));
+  EXPECT_FALSE(stale.satisfied);
+  EXPECT_TRUE(stale.sensor_fault);
+  f.stream->r.effort_nm = { 0.0, std::nan("") };
+  EXPECT_TRUE(limit.check(f.context(0.0)).sensor_fault);
+  f.stream->r.names = { "elbow", "wrist2" };
+  EXPECT_TRUE(limit.check(f.context(0.0)).sensor_fault);
+  f.stream->r.names = { "elbow", "wrist" };
+  f.stream->publish(0.01, 100.0);  // far over the wrist's limit, fresh
+  const ConditionResult over = limit.check(f.context(0.01));
+  EXPECT_FALSE(over.satisfied);
+  EXPECT_FALSE(over.sensor_fault);
+  EXPECT_THAT(over.reason, HasSubstr("> safe limit"));
+}
+
 TEST(EffortSignatureCondition, CountsEachReadingOnce)
 {
   Fixture f;

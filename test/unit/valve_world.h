@@ -43,6 +43,8 @@ struct ValveWorld : public JointStateSource
 
   double now_s = 0.0;
   int tick = 0;
+  /// The joint-state stream stands still (a sensor that stopped): readings keep their stamp.
+  bool readings_frozen = false;
   JointStateReading reading;
   std::vector<std::string> log;
 
@@ -75,6 +77,7 @@ struct ValveWorld : public JointStateSource
   void step(double dt_s)
   {
     now_s += dt_s;
+    const JointStateReading last_published = reading;
     reading.effort_nm = gravity_nm;
     if (twisting)
     {
@@ -101,6 +104,8 @@ struct ValveWorld : public JointStateSource
       applied_nm = 0.0;
     }
     reading.stamp_s = now_s;
+    if (readings_frozen)
+      reading = last_published;  // the world moved on; nobody hears of it
   }
 
   const JointStateReading& latest() const override { return reading; }

@@ -18,6 +18,8 @@ const char* toStr(AttemptOutcome outcome)
       return "strategy_failed";
     case AttemptOutcome::HALTED:
       return "halted";
+    case AttemptOutcome::SENSOR_FAULT:
+      return "sensor_fault";
   }
   return "?";
 }
@@ -41,11 +43,12 @@ const char* toStr(ReattemptCause cause)
 AttemptOutcome attemptOutcomeFromString(const std::string& text)
 {
   for (auto o : { AttemptOutcome::TASK_COMPLETE, AttemptOutcome::CONDITION_FIRED, AttemptOutcome::STRATEGY_FINISHED,
-                  AttemptOutcome::STRATEGY_FAILED, AttemptOutcome::HALTED })
+                  AttemptOutcome::STRATEGY_FAILED, AttemptOutcome::HALTED, AttemptOutcome::SENSOR_FAULT })
     if (text == toStr(o))
       return o;
   throw RuntimeError("unknown attempt outcome '" + text +
-                     "'; expected task_complete, condition_fired, strategy_finished, strategy_failed or halted");
+                     "'; expected task_complete, condition_fired, strategy_finished, strategy_failed, halted or "
+                     "sensor_fault");
 }
 
 ReattemptCause reattemptCauseFromString(const std::string& text)

@@ -122,6 +122,9 @@ struct SqliteExperienceStore::Cache
   static void addProgress(StrategyProgress& p, AttemptOutcome outcome, ReattemptCause cause, bool state_known,
                           double duration_s, double progress_abs)
   {
+    // The strategy was stopped because a sensor failed: nothing is known about the strategy.
+    if (outcome == AttemptOutcome::SENSOR_FAULT)
+      return;
     if (!state_known)
       p.unknown_state_attempts++;
     else if (outcome == AttemptOutcome::TASK_COMPLETE || outcome == AttemptOutcome::STRATEGY_FINISHED ||

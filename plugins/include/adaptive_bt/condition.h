@@ -33,6 +33,12 @@ struct ConditionResult
   /// When it fires (a strategy condition not satisfied, a task condition satisfied): why, for
   /// the operator ("wrist effort 31.2 Nm > safe limit 30.0 Nm of low_torque").
   std::string reason;
+  /// A strategy condition that fires because it cannot judge (its input is missing, stale,
+  /// non-finite or out of range), not because the strategy violated it. The strategy is still
+  /// halted in the same tick (no data is not safe), but the attempt ends `sensor_fault`: not
+  /// counted, not learned from, and the next attempt waits until the condition can judge again
+  /// (docs/adaptive.md, "When a sensor fails"). Ignored on a task condition.
+  bool sensor_fault = false;
 };
 
 /// A synchronous check over robot state, ticked as a condition node (`<CheckCondition

@@ -123,13 +123,14 @@ ParsedAdaptiveTask parseAdaptiveTask(const XmlElement& e)
   s.where = whereOf(e);
   s.definition = writeXml(e);
 
-  static const std::set<std::string> kTaskAttributes = { "name",      "max_attempts", "max_total_attempts", "selector",
-                                                         "estimator", "state_window", "state_bin_width" };
+  static const std::set<std::string> kTaskAttributes = { "name",         "max_attempts",    "max_total_attempts",
+                                                         "selector",     "estimator",       "state_window",
+                                                         "state_bin_width", "sensor_timeout_s" };
   for (const auto& [key, value] : e.attributes)
     if (!kTaskAttributes.count(key))
       problems.push_back({ s.where, "<AdaptiveTask>: unknown attribute '" + key +
                                         "'; expected name, max_attempts, max_total_attempts, selector, estimator, "
-                                        "state_window, state_bin_width" });
+                                        "state_window, state_bin_width, sensor_timeout_s" });
   const std::string* name = e.attribute("name");
   if (!name || !isIdentifier(*name))
     problems.push_back({ s.where, "<AdaptiveTask> needs a name that is an identifier (letters, digits, _), found '" +
@@ -140,6 +141,7 @@ ParsedAdaptiveTask parseAdaptiveTask(const XmlElement& e)
   readAttribute(e, "max_attempts", s.max_attempts, owner, problems);
   readAttribute(e, "max_total_attempts", s.max_total_attempts, owner, problems);
   readAttribute(e, "state_bin_width", s.state_bin_width, owner, problems);
+  readAttribute(e, "sensor_timeout_s", s.sensor_timeout_s, owner, problems);
   if (const std::string* w = e.attribute("state_window"))
   {
     std::vector<double> window;

@@ -72,6 +72,9 @@ std::vector<SpecProblem> validateAdaptiveTask(const AdaptiveTaskSpec& s, const P
                                  ") must be at least max_attempts (" + std::to_string(s.max_attempts) + ")" });
   if (s.max_total_attempts < 0)
     out.push_back({ s.where, owner + ": max_total_attempts must not be negative" });
+  if (!(s.sensor_timeout_s >= 0.0) || !std::isfinite(s.sensor_timeout_s))
+    out.push_back({ s.where, owner + ": sensor_timeout_s must be a number >= 0 (seconds), found " +
+                                 formatDouble(s.sensor_timeout_s) });
   if (!(s.state_bin_width > 0.0) || !std::isfinite(s.state_bin_width))
     out.push_back(
         { s.where, owner + ": state_bin_width must be a positive number, found " + formatDouble(s.state_bin_width) });

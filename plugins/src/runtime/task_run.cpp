@@ -115,6 +115,8 @@ void TaskRun::beginTrial(double now_s, int max_attempts)
   stop_requested_ = false;
   stop_reason_.clear();
   stopped_attempt_.reset();
+  sensor_wait_.reset();
+  sensor_fault_in_attempt_.reset();
   in_flight_ = false;
   estimator_error_reported_ = false;
   if (ExperienceStore* store = context_->store.get())
@@ -254,6 +256,7 @@ void TaskRun::startAttempt(double now_s, int strategy_index, double parameter, c
 {
   const TaskDefinition& d = *definition_;
   in_flight_ = true;
+  sensor_fault_in_attempt_.reset();
   task_done_ = false;
   condition_fired_ = false;
   strategy_finished_ = false;
@@ -406,10 +409,21 @@ bool TaskRun::check(const NamedCondition& c, double now_s)
   if (!is_task && !result.satisfied && in_flight_ && !condition_fired_)
   {
     condition_fired_ = true;
-    current_.outcome = AttemptOutcome::CONDITION_FIRED;
     current_.ended_by = c.name;
     current_.reason = result.reason.empty() ? "condition '" + c.name + "' failed" : result.reason;
-    current_.cause = causeOf(c);
+    if (result.sensor_fault)
+    {
+      // Not the strategy's doing: not counted, not learned from, and the next attempt waits
+      // until the condition can judge again (awaitSensors()).
+      current_.outcome = AttemptOutcome::SENSOR_FAULT;
+      current_.cause = ReattemptCause::NOT_COUNTED;
+      sensor_fault_in_attempt_ = SensorWait { c, current_strategy_, now_s, current_.reason };
+    }
+    else
+    {
+      current_.outcome = AttemptOutcome::CONDITION_FIRED;
+      current_.cause = causeOf(c);
+    }
   }
   if (is_task && result.satisfied && in_flight_ && !result.reason.empty())
     current_.reason = result.reason;
@@ -529,6 +543,9 @@ bool TaskRun::endAttempt(double now_s, bool child_succeeded)
   }
   if (finished)
     queueDecisions(ledger_.endAttempt(finished->record.strategy, finished->record.cause));
+  if (finished && finished->record.outcome == AttemptOutcome::SENSOR_FAULT && sensor_fault_in_attempt_)
+    sensor_wait_ = std::move(sensor_fault_in_attempt_);
+  sensor_fault_in_attempt_.reset();
 
   PendingEnd end;
   if (child_succeeded)
@@ -543,8 +560,53 @@ bool TaskRun::endAttempt(double now_s, bool child_succeeded)
     end = { true, false, ledger_.tooManyReason() };
   if (end.ends && stop_requested_ && !child_succeeded)
     report_.stopped = true;
+  if (end.ends)
+    sensor_wait_.reset();
   commit(now_s, std::move(finished), end);
   return end.ends;
+}
+
+TaskRun::SensorGate TaskRun::awaitSensors(double now_s)
+{
+  if (!sensor_wait_)
+    return SensorGate::READY;
+  SensorWait& w = *sensor_wait_;
+  ConditionContext cc;
+  cc.task = &name_;
+  cc.active_strategy = w.strategy;
+  cc.now_s = now_s;
+  ConditionResult result;
+  try
+  {
+    result = w.condition.condition->check(cc);
+  }
+  catch (const std::exception&)
+  {
+    // The next attempt's own check meets the exception again and fails closed (counted).
+    sensor_wait_.reset();
+    return SensorGate::READY;
+  }
+  if (result.satisfied || !result.sensor_fault)
+  {
+    sensor_wait_.reset();
+    return SensorGate::READY;
+  }
+  if (!result.reason.empty())
+    w.reason = result.reason;
+  return now_s - w.since_s > definition_->spec.sensor_timeout_s ? SensorGate::TIMED_OUT : SensorGate::WAITING;
+}
+
+void TaskRun::endSensorTimeout(double now_s)
+{
+  if (!report_.running)
+    return;
+  std::string reason = "condition '" + (sensor_wait_ ? sensor_wait_->condition.name : std::string("?")) +
+                       "' could not judge for " + formatRounded(definition_->spec.sensor_timeout_s) +
+                       " s (sensor_timeout_s): " + (sensor_wait_ ? sensor_wait_->reason : std::string());
+  sensor_wait_.reset();
+  aborted_ = true;
+  report_.exit_reason = reason;
+  commit(now_s, std::nullopt, { true, false, reason });
 }
 
 void TaskRun::halted(double now_s)
@@ -554,6 +616,7 @@ void TaskRun::halted(double now_s)
   // Halted while recovering after a stop: the stopped attempt is closed and accounted already.
   std::optional<AttemptReport> finished = std::move(stopped_attempt_);
   stopped_attempt_.reset();
+  sensor_wait_.reset();
   if (in_flight_)
   {
     current_.outcome = AttemptOutcome::HALTED;

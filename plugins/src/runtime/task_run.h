@@ -119,6 +119,21 @@ public:
   /// The recovery after a stop completed (or there was none): the task ends stopped.
   void endStopped(double now_s, bool recovery_succeeded);
 
+  //------------------------------------------------------------- after a sensor fault
+  enum class SensorGate
+  {
+    READY,      ///< no sensor fault pending, or the condition can judge again: attempt on
+    WAITING,    ///< the condition that fired still cannot judge: no attempt yet
+    TIMED_OUT,  ///< it could not judge for the task's sensor_timeout_s: the task ends failed
+  };
+  /// Between attempts: after an attempt ended sensor_fault, re-checks the condition that fired
+  /// (with the strategy it fired on) until it can judge again (docs/adaptive.md).
+  SensorGate awaitSensors(double now_s);
+  /// The sensors did not recover in time: the trial ends failed, with no attempt in flight.
+  void endSensorTimeout(double now_s);
+  /// Forgets a pending sensor wait (the loop was halted or stopped while waiting).
+  void clearSensorWait() { sensor_wait_.reset(); }
+
   //------------------------------------------------------------------------- SelectStrategy
   enum class Selected
   {
@@ -162,6 +177,15 @@ private:
   void queueDecisions(const std::vector<AttemptLedger::Decision>& decisions);
   ReattemptCause causeOf(const NamedCondition& condition);
 
+  /// What the next attempt waits for after a sensor fault.
+  struct SensorWait
+  {
+    NamedCondition condition;           ///< the condition that fired
+    const Strategy* strategy = nullptr;  ///< the strategy it fired on
+    double since_s = 0.0;
+    std::string reason;  ///< the latest reason it could not judge
+  };
+
   std::string name_;
   std::shared_ptr<RuntimeContext> context_;
   std::shared_ptr<const TaskDefinition> definition_;
@@ -179,6 +203,8 @@ private:
   bool stop_requested_ = false;
   std::string stop_reason_;
   std::optional<AttemptReport> stopped_attempt_;
+  std::optional<SensorWait> sensor_wait_;
+  std::optional<SensorWait> sensor_fault_in_attempt_;  ///< set when a condition fired sensor_fault
 
   // The attempt in flight.
   bool in_flight_ = false;

@@ -16,7 +16,10 @@ namespace adaptive_bt::conditions
 /// Needs JointStateSource. Fires (FAILURE) when a limit is exceeded in `debounce_samples`
 /// consecutive readings (new readings: checking one reading twice counts it once), when a
 /// limited joint is missing from the reading, when its effort is not a number, or when the
-/// reading is older than `stale_after_s` (no data is not safe).
+/// reading is older than `stale_after_s` (no data is not safe). Those last three (and no
+/// reading at all) are sensor faults (ConditionResult::sensor_fault): the strategy is halted
+/// all the same, but the attempt is not counted or learned from, and the next one waits until
+/// the readings are usable again.
 /// Re-attempt cause by default: strategy_switch (the selector may pick a stronger strategy;
 /// if it picks the same one again, the attempt counts).
 /// \code

@@ -14,6 +14,9 @@ enum class AttemptOutcome
   STRATEGY_FINISHED,  ///< the strategy completed its bounded motion before the task was done
   STRATEGY_FAILED,    ///< the strategy itself failed (e.g. a planning failure)
   HALTED,             ///< the whole task was halted from outside
+  /// A strategy condition could not judge (its sensor data missing, stale or invalid): the
+  /// strategy was stopped as a precaution. Not counted, and not evidence about the strategy.
+  SENSOR_FAULT,
 };
 
 /// How a re-attempt after an attempt is accounted, in the paper's protocol: re-attempts to

@@ -61,6 +61,9 @@ struct AdaptiveTaskSpec
   double state_window_lo = 0.0;  ///< s_L of the appendix's window s_L <= s' − s <= s_U
   double state_window_hi = 0.0;  ///< s_U
   double state_bin_width = 0.05;
+  /// After an attempt ended sensor_fault: how long (tree clock) the next attempt waits for the
+  /// condition that fired to judge again before the task ends failed.
+  double sensor_timeout_s = 2.0;
   std::vector<PluginElementSpec> strategies;
   std::vector<PluginElementSpec> task_conditions;
   std::vector<PluginElementSpec> strategy_conditions;

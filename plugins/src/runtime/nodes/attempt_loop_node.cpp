@@ -60,6 +60,29 @@ NodeStatus AttemptLoopNode::tick()
 
   if (phase_ == Phase::STOPPING)
     return tickStopping(now_s);
+  if (phase_ == Phase::AWAITING_SENSORS)
+  {
+    if (run_->stopRequested())
+    {
+      // No attempt in flight, and the failed one's recovery has run: the task ends stopped.
+      phase_ = Phase::ATTEMPTING;
+      run_->clearSensorWait();
+      run_->endStopped(now_s, true);
+      return NodeStatus::FAILURE;
+    }
+    switch (run_->awaitSensors(now_s))
+    {
+      case TaskRun::SensorGate::WAITING:
+        return NodeStatus::RUNNING;
+      case TaskRun::SensorGate::TIMED_OUT:
+        phase_ = Phase::ATTEMPTING;
+        run_->endSensorTimeout(now_s);
+        return NodeStatus::FAILURE;
+      case TaskRun::SensorGate::READY:
+        phase_ = Phase::ATTEMPTING;
+        break;
+    }
+  }
   if (phase_ == Phase::ATTEMPTING && run_->stopRequested())
   {
     if (recovery_ && recovery_->status() == NodeStatus::RUNNING)
@@ -89,6 +112,12 @@ NodeStatus AttemptLoopNode::tick()
     {
       phase_ = Phase::ATTEMPTING;
       return run_->report().success ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+    }
+    if (run_->awaitSensors(secondsOf(*this)) != TaskRun::SensorGate::READY)
+    {
+      // Checked again from the next tick on (a timeout is seen there too).
+      phase_ = Phase::AWAITING_SENSORS;
+      return NodeStatus::RUNNING;
     }
     if (requiresWakeUp() && prev == NodeStatus::IDLE)
     {

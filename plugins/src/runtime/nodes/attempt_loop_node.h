@@ -17,6 +17,8 @@ class TaskRecoveryNode;
 ///   then ticks the task's recovery (its TaskRecovery descendant) to completion on the
 ///   following ticks, and returns FAILURE: the task ended stopped. A recovery already running
 ///   finishes as part of its attempt first.
+/// - After an attempt that ended sensor_fault, the next one starts only once the condition that
+///   fired can judge again (RUNNING meanwhile); after the task's sensor_timeout_s, FAILURE.
 /// - halt(): halts the child (and a recovery after a stop); the attempt in flight is recorded
 ///   as halted.
 class AttemptLoopNode : public DecoratorNode
@@ -35,6 +37,7 @@ private:
     ATTEMPTING,
     FINISH_THEN_STOP,  ///< stop requested while a recovery ran: let the attempt end
     STOPPING,          ///< the attempt was halted for a stop: the recovery runs
+    AWAITING_SENSORS,  ///< the last attempt ended sensor_fault: the next waits (TaskRun::awaitSensors)
   };
   NodeStatus tickStopping(double now_s);
   TaskRecoveryNode* findRecovery() const;
