@@ -783,6 +783,32 @@ TEST(ExperienceStore, AnAttemptOfUnknownStateIsRecordedAsUnknown)
   EXPECT_NEAR(maxWrist(reopened.effortProfile({ trial, true }, "tighten", "low_torque", -10, 10)), 5.0, 1e-9);
 }
 
+// An attempt stopped because a sensor failed tells nothing about its strategy: it is stored
+// (with its outcome) but is neither productive nor failed progress, in this connection's cache
+// and in a new connection reading the rows.
+TEST(ExperienceStore, ASensorFaultAttemptIsNotEvidenceAboutTheStrategy)
+{
+  TempDir dir;
+  const std::string path = dir.file("sensor_fault.db");
+  int64_t trial = 0;
+  {
+    SqliteExperienceStore store(path);
+    trial = newTrial(store);
+    store.recordAttempt(attempt(trial, "low_torque", 1.0, 1.2, 10, 5.0, AttemptOutcome::SENSOR_FAULT,
+                                ReattemptCause::NOT_COUNTED, 3.0));
+    store.recordAttempt(attempt(trial, "low_torque", 1.2, 1.7, 20, 5.0));
+    const StrategyProgress p = store.progress({ trial, true }, "tighten", "low_torque");
+    EXPECT_EQ(p.productive_attempts, 1);
+    EXPECT_EQ(p.failed_attempts, 0);
+    EXPECT_NEAR(p.productive_duration_s, 4.0, 1e-12);
+  }
+  SqliteExperienceStore reopened(path);
+  EXPECT_EQ(queryInt(reopened.handle(), "SELECT count(*) FROM attempts WHERE outcome = 'sensor_fault'"), 1);
+  const StrategyProgress p = reopened.progress({ trial, true }, "tighten", "low_torque");
+  EXPECT_EQ(p.productive_attempts, 1);
+  EXPECT_EQ(p.failed_attempts, 0);
+}
+
 // The schema itself refuses a NULL state that is not flagged unknown, and a state on an attempt
 // flagged unknown: a NaN can never become a silent NULL.
 TEST(ExperienceStore, TheSchemaRefusesUnflaggedNullStates)
