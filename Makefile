@@ -97,9 +97,12 @@ bench: build
 
 # The stop path's reaction latency under ROS, 10,000 crossings in one manager, then with the
 # executor as a separate process (docs/performance.md). Not pinned: it runs several threads.
+# BENCH_REACTION_ARGS="--thread-priority 10 --busy-cpus" measures the tuned configuration
+# (docs/performance.md, "Reaction latency").
+BENCH_REACTION_ARGS ?=
 bench-reaction: build
-	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction
-	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction --separate-process
+	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction $(BENCH_REACTION_ARGS)
+	ROS_PACKAGE_PATH=$(CURDIR) ROS_HOME=$(CURDIR)/$(BUILD_DIR)/ros_home $(BUILD_DIR)/catkin_generated/env_cached.sh $(BUILD_DIR)/bin/bench_reaction --separate-process $(BENCH_REACTION_ARGS)
 
 # libFuzzer on the XML loader, the script parser and adaptive tasks, FUZZ_SECONDS each.
 # Undefined behaviour stops the run like a crash (-fno-sanitize-recover), so it leaves an

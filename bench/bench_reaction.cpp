@@ -41,9 +41,9 @@
 #include <fcntl.h>
 #include <nodelet/loader.h>
 #include <ros/ros.h>
+#include <sched.h>
 #include <sensor_msgs/JointState.h>
 #include <signal.h>
-#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>

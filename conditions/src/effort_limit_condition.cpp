@@ -24,8 +24,9 @@ ConditionResult EffortLimitCondition::onCheck(const ConditionContext& ctx)
   if (!r.received())
     return { false, "no joint state received yet", true };
   if (ctx.now_s - r.stamp_s > stale_after_s_)
-    return { false, "joint state is stale: " + formatRounded(ctx.now_s - r.stamp_s) + " s old (limit " +
-                        formatRounded(stale_after_s_) + " s)",
+    return { false,
+             "joint state is stale: " + formatRounded(ctx.now_s - r.stamp_s) + " s old (limit " +
+                 formatRounded(stale_after_s_) + " s)",
              true };
   const auto& limits = ctx.active_strategy->effortLimits();
   if (indexed_strategy_ != ctx.active_strategy)

@@ -217,8 +217,8 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
   readRate(pnh, "status_rate_hz", p.status_rate_hz);
   p.tick_thread_priority = int(readInt(pnh, "tick_thread_priority", 0, 0));
   if (p.tick_thread_priority > 99)
-    fail("tick_thread_priority",
-         "is " + std::to_string(p.tick_thread_priority) + "; expected 0 (default scheduling) or a SCHED_FIFO priority 1-99");
+    fail("tick_thread_priority", "is " + std::to_string(p.tick_thread_priority) +
+                                     "; expected 0 (default scheduling) or a SCHED_FIFO priority 1-99");
   readBool(pnh, "direct_stop", p.direct_stop);
   const std::pair<const char*, std::string*> names[] = {
     { "joint_states_topic", &p.joint_states_topic }, { "arm_action", &p.arm_action },

@@ -195,9 +195,10 @@ private:
     pnh.param("arm_thread_priority", arm_thread_priority, 0);
     if (arm_thread_priority < 0 || arm_thread_priority > 99)
     {
-      NODELET_FATAL("hardware nodelet: ~arm_thread_priority is %d; it must be 0 (default scheduling) or a "
-                    "SCHED_FIFO priority 1-99",
-                    arm_thread_priority);
+      NODELET_FATAL(
+          "hardware nodelet: ~arm_thread_priority is %d; it must be 0 (default scheduling) or a "
+          "SCHED_FIFO priority 1-99",
+          arm_thread_priority);
       return;
     }
     if (!(real_time_factor_ > 0.0) || !(tf_rate_hz_ > 0.0) || tf_rate_hz_ > 100.0 || !(heartbeat_timeout_s_ > 0.0))

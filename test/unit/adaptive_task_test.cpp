@@ -10,9 +10,9 @@
 #include <iostream>
 
 #include "adaptive_bt/adaptive_runtime.h"
-#include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/core/clock.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/shipped_plugins.h"
 #include "valve_world.h"
 
 using namespace adaptive_bt;
@@ -437,8 +437,9 @@ TEST(AdaptiveTask, AStaleSensorStopsTheStrategyAndTheNextAttemptWaitsForFreshRea
   int frozen_tick = -1;
   h.before_step = [&]
   {
-    const bool selected = std::any_of(h.events.begin(), h.events.end(), [](const RuntimeEvent& e)
-                                      { return e.type == RuntimeEvent::Type::STRATEGY_SELECTED; });
+    const bool selected =
+        std::any_of(h.events.begin(), h.events.end(),
+                    [](const RuntimeEvent& e) { return e.type == RuntimeEvent::Type::STRATEGY_SELECTED; });
     if (selected && frozen_at_s < 0 && h.world->twisting && h.world->now_s > 0.4)
     {
       frozen_at_s = h.world->now_s;
@@ -464,8 +465,8 @@ TEST(AdaptiveTask, AStaleSensorStopsTheStrategyAndTheNextAttemptWaitsForFreshRea
   // Halted in the tick the reading went stale (more than 0.5 s = 25 steps after the freeze),
   // not when it came back.
   const auto& log = h.world->log;
-  const auto halt = std::find_if(log.begin(), log.end(), [](const std::string& e)
-                                 { return e.rfind("halt(low_torque)@", 0) == 0; });
+  const auto halt =
+      std::find_if(log.begin(), log.end(), [](const std::string& e) { return e.rfind("halt(low_torque)@", 0) == 0; });
   ASSERT_NE(halt, log.end());
   EXPECT_NEAR(std::stoi(halt->substr(halt->find('@') + 1)) - frozen_tick, 25, 1) << *halt;
   // The same strategy again (a sensor fault rules nothing out), once the readings were fresh.

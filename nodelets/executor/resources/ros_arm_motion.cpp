@@ -137,9 +137,9 @@ void RosArmMotion::cancel()
     if (const sensor_msgs::JointState::ConstPtr& reading = joint_states_->message())
       stop->reading_stamp = reading->header.stamp;
     stop->reading_arrival_ns = joint_states_->arrivalNs();
-    stop->published_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                      std::chrono::steady_clock::now().time_since_epoch())
-                                      .count());
+    stop->published_ns = uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+            .count());
     stop_pub_.publish(stop);
   }
   client_->cancelGoal();

@@ -123,9 +123,10 @@ ParsedAdaptiveTask parseAdaptiveTask(const XmlElement& e)
   s.where = whereOf(e);
   s.definition = writeXml(e);
 
-  static const std::set<std::string> kTaskAttributes = { "name",         "max_attempts",    "max_total_attempts",
-                                                         "selector",     "estimator",       "state_window",
-                                                         "state_bin_width", "sensor_timeout_s" };
+  static const std::set<std::string> kTaskAttributes = {
+    "name",      "max_attempts", "max_total_attempts", "selector",
+    "estimator", "state_window", "state_bin_width",    "sensor_timeout_s"
+  };
   for (const auto& [key, value] : e.attributes)
     if (!kTaskAttributes.count(key))
       problems.push_back({ s.where, "<AdaptiveTask>: unknown attribute '" + key +

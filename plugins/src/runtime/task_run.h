@@ -180,7 +180,7 @@ private:
   /// What the next attempt waits for after a sensor fault.
   struct SensorWait
   {
-    NamedCondition condition;           ///< the condition that fired
+    NamedCondition condition;            ///< the condition that fired
     const Strategy* strategy = nullptr;  ///< the strategy it fired on
     double since_s = 0.0;
     std::string reason;  ///< the latest reason it could not judge
