@@ -193,7 +193,8 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
   SOURCES plugins/estimators/src/button_state_estimator.cpp plugins/estimators/src/object_weight_estimator.cpp
           plugins/estimators/src/valve_rotation_estimator.cpp)
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
-  SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp)
+  SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
+    conditions/src/sensor_health_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
   SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include

@@ -1,11 +1,13 @@
 // The shipped conditions against a scripted joint-state stream: debouncing counts readings, not
-// checks; stale, missing and non-finite data fire; the effort signature counts each reading once.
+// checks; stale, missing and non-finite data fire; the effort signature counts each reading once;
+// the sensor-health condition fires a sensor fault on every kind of unusable reading.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "adaptive_bt/conditions/effort_limit_condition.h"
 #include "adaptive_bt/conditions/effort_signature_condition.h"
+#include "adaptive_bt/conditions/sensor_health_condition.h"
 #include "adaptive_bt/strategies/subtree_strategy.h"
 
 using namespace adaptive_bt;
@@ -152,4 +154,106 @@ TEST(EffortSignatureCondition, CountsEachReadingOnce)
   f.stream->publish(0.004, 3.5);
   EXPECT_TRUE(tight.check(f.context(0.004)).satisfied);
   EXPECT_TRUE(tight.check(f.context(0.004)).satisfied);
+}
+
+namespace
+{
+std::shared_ptr<conditions::SensorHealthCondition> healthCondition(Fixture& f,
+                                                                   std::map<std::string, std::string> extra = {})
+{
+  auto c = std::make_shared<conditions::SensorHealthCondition>();
+  std::map<std::string, std::string> values = { { "joints", "elbow;wrist" },       { "stale_after_s", "0.1" },
+                                                { "position_min_rad", "-1;-2" },   { "position_max_rad", "1;2" },
+                                                { "position_margin_rad", "0.05" }, { "max_abs_velocity_rad_s", "3" },
+                                                { "max_abs_effort_nm", "30;10" } };
+  for (auto& [k, v] : extra)
+    values[k] = v;
+  c->initialize("health", "adaptive_bt/SensorHealthCondition", params(values), f.resources);
+  return c;
+}
+
+void healthyReading(Stream& s, double t_s)
+{
+  s.r.stamp_s = t_s;
+  s.r.names = { "elbow", "wrist" };
+  s.r.position_rad = { 0.5, -1.5 };
+  s.r.velocity_rad_s = { 0.1, -0.2 };
+  s.r.effort_nm = { 5.0, -2.0 };
+}
+}  // namespace
+
+TEST(SensorHealthCondition, AHealthyReadingPasses)
+{
+  Fixture f;
+  auto health = healthCondition(f);
+  healthyReading(*f.stream, 1.0);
+  EXPECT_TRUE(health->check(f.context(1.05)).satisfied);
+  // At a limit plus less than the margin: still a reading the sensor can give.
+  f.stream->r.position_rad = { 1.04, -2.04 };
+  EXPECT_TRUE(health->check(f.context(1.05)).satisfied);
+}
+
+TEST(SensorHealthCondition, EveryKindOfUnusableReadingIsASensorFaultThatSaysWhat)
+{
+  Fixture f;
+  auto health = healthCondition(f);
+  const auto expectFault = [&](double now_s, const std::string& what)
+  {
+    const ConditionResult r = health->check(f.context(now_s));
+    EXPECT_FALSE(r.satisfied) << what;
+    EXPECT_TRUE(r.sensor_fault) << what;
+    EXPECT_THAT(r.reason, HasSubstr(what));
+  };
+  f.stream->r.stamp_s = -1.0;
+  expectFault(0.0, "no joint state received yet");
+  healthyReading(*f.stream, 1.0);
+  expectFault(1.2, "joint state is stale: 0.2 s old (limit 0.1 s)");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.names = { "elbow", "wrist2" };
+  expectFault(1.0, "joint 'wrist' is missing from the joint state");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.velocity_rad_s = { std::nan(""), 0.0 };
+  expectFault(1.0, "joint 'elbow' reports a value that is not a number");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.effort_nm = { 5.0 };  // shorter than the names
+  expectFault(1.0, "joint 'wrist' reports a value that is not a number");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.position_rad = { 1.2, 0.0 };
+  expectFault(1.0, "joint 'elbow' position 1.2 rad is out of its range [-1, 1] rad");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.velocity_rad_s = { 0.0, -3.5 };
+  expectFault(1.0, "joint 'wrist' velocity -3.5 rad/s is beyond the sensor's ±3 rad/s");
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.effort_nm = { 5.0, 10.5 };
+  expectFault(1.0, "joint 'wrist' effort 10.5 Nm is beyond the sensor's ±10 Nm");
+}
+
+TEST(SensorHealthCondition, RangesAreOptionalAndBadParametersFailAtLoad)
+{
+  Fixture f;
+  auto bare = std::make_shared<conditions::SensorHealthCondition>();
+  bare->initialize("bare", "adaptive_bt/SensorHealthCondition", params({ { "joints", "wrist" } }), f.resources);
+  healthyReading(*f.stream, 1.0);
+  f.stream->r.position_rad = { 100.0, 100.0 };
+  f.stream->r.effort_nm = { 1e6, 1e6 };
+  EXPECT_TRUE(bare->check(f.context(1.0)).satisfied);  // no range given: only staleness and NaN
+
+  const auto loadError = [&](std::map<std::string, std::string> extra)
+  {
+    try
+    {
+      healthCondition(f, std::move(extra));
+    }
+    catch (const std::exception& ex)
+    {
+      return std::string(ex.what());
+    }
+    return std::string("(loaded)");
+  };
+  EXPECT_THAT(loadError({ { "max_abs_effort_nm", "1;2;3" } }),
+              HasSubstr("'max_abs_effort_nm' has 3 values for 2 joints"));
+  EXPECT_THAT(loadError({ { "position_min_rad", "-1;3" } }),
+              HasSubstr("joint 'wrist' has position_min_rad >= position_max_rad"));
+  EXPECT_THAT(loadError({ { "stale_after_s", "0" } }), HasSubstr("stale_after_s must be a positive number"));
+  EXPECT_THAT(loadError({ { "joints", "" } }), HasSubstr("joints"));
 }
