@@ -7,7 +7,7 @@
 namespace adaptive_bt::nodelets
 {
 RosDevicePerception::RosDevicePerception(ros::NodeHandle nh, const std::string& action, double answer_timeout_s)
-    : nh_(std::move(nh)), client_(nh_, action, answer_timeout_s)
+    : PolledActionResource(nh, action, answer_timeout_s), nh_(std::move(nh))
 {
   // The list is read off the tick thread: a parameter read is a call to the master.
   devices_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { readDevicesCb(); });
@@ -16,7 +16,7 @@ RosDevicePerception::RosDevicePerception(ros::NodeHandle nh, const std::string& 
 void RosDevicePerception::readDevicesCb()
 {
   std::vector<std::string> devices;
-  if (!nh_.getParam(client_.name() + "/devices", devices) || devices.empty())
+  if (!nh_.getParam(actionName() + "/devices", devices) || devices.empty())
     return;
   devices_timer_.stop();
   std::lock_guard<std::mutex> lock(devices_mutex_);
@@ -62,7 +62,7 @@ void RosDevicePerception::settle() const
   // Not found (ABORTED with the nodelet's reason), refused, preempted by the server or lost.
   result_.found = false;
   if (result_.message.empty())
-    result_.message = answer->text.empty() ? "the perception nodelet gave no reason" : answer->text;
+    result_.message = failureText(*answer, "the perception nodelet gave no reason");
   state_ = State::FAILED;
 }
 

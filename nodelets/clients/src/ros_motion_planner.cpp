@@ -7,7 +7,7 @@ namespace adaptive_bt::nodelets
 {
 RosMotionPlanner::RosMotionPlanner(ros::NodeHandle nh, const std::string& action, double answer_timeout_s,
                                    size_t arm_dof)
-    : client_(std::move(nh), action, answer_timeout_s), arm_dof_(arm_dof)
+    : PolledActionResource(std::move(nh), action, answer_timeout_s), arm_dof_(arm_dof)
 {
 }
 
@@ -37,7 +37,7 @@ void RosMotionPlanner::settle() const
   }
   // Failed (ABORTED with the reason), refused, preempted by the server or lost.
   if (result_.message.empty())
-    result_.message = answer->text.empty() ? "the planning nodelet gave no reason" : answer->text;
+    result_.message = failureText(*answer, "the planning nodelet gave no reason");
   state_ = State::FAILED;
 }
 

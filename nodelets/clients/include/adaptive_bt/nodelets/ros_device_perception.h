@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "adaptive_bt/PerceiveDeviceAction.h"
-#include "adaptive_bt/nodelets/polled_action_client.h"
+#include "adaptive_bt/nodelets/polled_action_resource.h"
 #include "adaptive_bt/perception.h"
 
 namespace adaptive_bt::nodelets
@@ -28,7 +28,7 @@ namespace adaptive_bt::nodelets
 ///
 /// Threading: the tick thread; no method blocks. Answers arrive through `nh`'s callback queue,
 /// so something must spin it (the executor's spinner); stop spinning before destroying this.
-class RosDevicePerception : public DevicePerception
+class RosDevicePerception : public DevicePerception, public PolledActionResource<adaptive_bt::PerceiveDeviceAction>
 {
 public:
   RosDevicePerception(ros::NodeHandle nh, const std::string& action = "perceive_device", double answer_timeout_s = 5.0);
@@ -38,13 +38,6 @@ public:
   const DeviceObservation& result() const override;
   void cancel() override;
 
-  /// Creates the action client once ROS time is valid (see PolledActionClient); true when it
-  /// exists. request() does it too; the executor calls it from its readiness timer.
-  bool connect() { return client_.connect(); }
-  bool isServerConnected() const { return client_.isServerConnected(); }
-  /// The action's resolved name, for messages.
-  const std::string& actionName() const { return client_.name(); }
-
 private:
   /// Takes an arrived answer into state_ and result_.
   void settle() const;
@@ -52,7 +45,6 @@ private:
   void readDevicesCb();
 
   ros::NodeHandle nh_;
-  mutable PolledActionClient<adaptive_bt::PerceiveDeviceAction> client_;
   ros::WallTimer devices_timer_;
   std::mutex devices_mutex_;
   std::vector<std::string> devices_;  // under devices_mutex_; empty until read

@@ -6,7 +6,7 @@
 
 #include "adaptive_bt/PlanMotionAction.h"
 #include "adaptive_bt/motion_planner.h"
-#include "adaptive_bt/nodelets/polled_action_client.h"
+#include "adaptive_bt/nodelets/polled_action_resource.h"
 
 namespace adaptive_bt::nodelets
 {
@@ -26,7 +26,7 @@ namespace adaptive_bt::nodelets
 ///
 /// Threading: the tick thread; no method blocks. Answers arrive through `nh`'s callback queue,
 /// so something must spin it (the executor's spinner); stop spinning before destroying this.
-class RosMotionPlanner : public MotionPlanner
+class RosMotionPlanner : public MotionPlanner, public PolledActionResource<adaptive_bt::PlanMotionAction>
 {
 public:
   RosMotionPlanner(ros::NodeHandle nh, const std::string& action = "plan_motion", double answer_timeout_s = 30.0,
@@ -37,17 +37,9 @@ public:
   const MotionPlan& result() const override;
   void cancel() override;
 
-  /// Creates the action client once ROS time is valid (see PolledActionClient); true when it
-  /// exists. request() does it too; the executor calls it from its readiness timer.
-  bool connect() { return client_.connect(); }
-  bool isServerConnected() const { return client_.isServerConnected(); }
-  /// The action's resolved name, for messages.
-  const std::string& actionName() const { return client_.name(); }
-
 private:
   void settle() const;
 
-  mutable PolledActionClient<adaptive_bt::PlanMotionAction> client_;
   size_t arm_dof_;
   mutable State state_ = State::IDLE;
   mutable MotionPlan result_;
