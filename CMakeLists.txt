@@ -279,6 +279,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # loaded into a manager.
   add_library(adaptive_bt_nodelets
     nodelets/hardware/hardware_nodelet.cpp
+    nodelets/hardware/hardware_parameters.cpp
     nodelets/hardware/sim_camera_exposure.cpp
     nodelets/hardware/sim_hardware.cpp
     nodelets/perception/perception_nodelet.cpp
@@ -545,6 +546,14 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     target_link_libraries(hardware_rostest ${catkin_LIBRARIES} GTest::gtest)
     add_dependencies(hardware_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_nodelet.test PROPERTIES
+      ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+
+    # The hardware nodelet's private parameters: a wrong or unknown one fails the start, named.
+    add_rostest_gtest(hardware_parameters_rostest test/integration/hardware_parameters.test
+      test/integration/hardware_parameters_rostest.cpp)
+    target_link_libraries(hardware_parameters_rostest ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(hardware_parameters_rostest adaptive_bt_nodelets)
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_parameters.test PROPERTIES
       ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
 
     # The hardware nodelet on ScriptedHardware (test/test_plugins): backend faults, and goals

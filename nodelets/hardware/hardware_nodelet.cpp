@@ -2,7 +2,7 @@
 // control rate on its own thread, publishes joint states, tf and (when simulated) /clock, and
 // serves the arm, gripper and base actions; with a camera, images on request.
 //
-// Parameters (private):
+// Parameters (private; hardware_parameters.h reads them, and refuses a wrong or unknown one):
 //   hardware: adaptive_bt/SimHardware   lookup name of the Hardware plugin
 //   scene: PATH                         SimHardware's scene YAML
 //   seed: N                             SimHardware: overrides the scene's seed
@@ -10,6 +10,7 @@
 //   tf_rate_hz: 100                     at most 100
 //   heartbeat_timeout_s: 0.5            the arm stops when the executor's heartbeat
 //   require_heartbeat: true             (std_msgs/Empty on `heartbeat`) stops arriving
+//   arm_thread_priority: 0              the arm's callback thread: 0 default, 1-99 SCHED_FIFO
 // Fault latch (private): `~fault` (adaptive_bt/HardwareFault, latched) and `~reset`
 // (std_srvs/Trigger); see docs/sim.md. With SimHardware, `~damage_events` (std_msgs/UInt32,
 // latched): the simulator's damage events so far, for tests that must see none.
@@ -68,6 +69,7 @@
 #include "adaptive_bt/nodelets/callback_thread.h"
 #include "backend_error.h"
 #include "goal_slot.h"
+#include "hardware_parameters.h"
 #include "sim_hardware.h"
 
 namespace adaptive_bt::nodelets
@@ -185,33 +187,27 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string type;
-    pnh.param<std::string>("hardware", type, "adaptive_bt/SimHardware");
-    pnh.param("real_time_factor", real_time_factor_, 1.0);
-    pnh.param("tf_rate_hz", tf_rate_hz_, 100.0);
-    pnh.param("heartbeat_timeout_s", heartbeat_timeout_s_, 0.5);
-    pnh.param("require_heartbeat", require_heartbeat_, true);
-    int arm_thread_priority = 0;
-    pnh.param("arm_thread_priority", arm_thread_priority, 0);
-    if (arm_thread_priority < 0 || arm_thread_priority > 99)
+    HardwareParameters parameters;
+    try
     {
-      NODELET_FATAL("hardware nodelet: ~arm_thread_priority is %d; it must be 0 (default scheduling) or a "
-                    "SCHED_FIFO priority 1-99",
-                    arm_thread_priority);
+      parameters = readHardwareParameters(pnh);
+    }
+    catch (const std::exception& ex)
+    {
+      NODELET_FATAL("hardware nodelet '%s': cannot start: %s", getName().c_str(), ex.what());
       return;
     }
-    if (!(real_time_factor_ > 0.0) || !(tf_rate_hz_ > 0.0) || tf_rate_hz_ > 100.0 || !(heartbeat_timeout_s_ > 0.0))
-    {
-      NODELET_FATAL("hardware nodelet: need real_time_factor > 0, 0 < tf_rate_hz <= 100, heartbeat_timeout_s > 0");
-      return;
-    }
+    const std::string type = parameters.hardware;
+    real_time_factor_ = parameters.real_time_factor;
+    tf_rate_hz_ = parameters.tf_rate_hz;
+    heartbeat_timeout_s_ = parameters.heartbeat_timeout_s;
+    require_heartbeat_ = parameters.require_heartbeat;
+    const int arm_thread_priority = parameters.arm_thread_priority;
     ParameterMap params;
-    std::string scene;
-    if (pnh.getParam("scene", scene))
-      params.set("scene", scene);
-    int seed = 0;
-    if (pnh.getParam("seed", seed))
-      params.set("seed", std::to_string(seed));
+    if (parameters.scene)
+      params.set("scene", *parameters.scene);
+    if (parameters.seed)
+      params.set("seed", std::to_string(*parameters.seed));
     try
     {
       if (type == "adaptive_bt/SimHardware")

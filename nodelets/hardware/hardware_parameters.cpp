@@ -1,0 +1,189 @@
+#include "hardware_parameters.h"
+
+#include <ros/param.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+
+#include "adaptive_bt/core/factory.h"
+
+namespace adaptive_bt::nodelets
+{
+namespace
+{
+using XmlRpc::XmlRpcValue;
+
+/// A parameter's value in words, for messages: 150, 0.5, true, the string 'fast', a list...
+std::string describeValue(XmlRpcValue& value)
+{
+  switch (value.getType())
+  {
+    case XmlRpcValue::TypeBoolean:
+      return static_cast<bool>(value) ? "true" : "false";
+    case XmlRpcValue::TypeInt:
+      return std::to_string(static_cast<int>(value));
+    case XmlRpcValue::TypeDouble:
+    {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%g", static_cast<double>(value));
+      return text;
+    }
+    case XmlRpcValue::TypeString:
+      return "the string '" + static_cast<std::string>(value) + "'";
+    case XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpcValue::TypeStruct:
+      return "a namespace of parameters";
+    default:
+      return "a value of another type (date or binary)";
+  }
+}
+
+[[noreturn]] void refuse(const std::string& name, XmlRpcValue& value, const std::string& expected)
+{
+  throw std::runtime_error("parameter ~" + name + " is " + describeValue(value) + "; expected " + expected);
+}
+
+double readNumber(const std::string& name, XmlRpcValue& value, const std::string& expected)
+{
+  if (value.getType() == XmlRpcValue::TypeDouble)
+    return static_cast<double>(value);
+  if (value.getType() == XmlRpcValue::TypeInt)
+    return static_cast<int>(value);
+  refuse(name, value, expected);
+}
+
+/// How one known parameter is read into HardwareParameters.
+struct KnownParameter
+{
+  std::string name;
+  std::function<void(XmlRpcValue&, HardwareParameters&)> read;
+};
+
+const std::vector<KnownParameter>& knownParameterReaders()
+{
+  static const std::vector<KnownParameter> known = {
+    { "hardware",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        const std::string expected = "the Hardware plugin's lookup name, pkg/Class";
+        if (v.getType() != XmlRpcValue::TypeString || static_cast<std::string>(v).empty())
+          refuse("hardware", v, expected);
+        p.hardware = static_cast<std::string>(v);
+      } },
+    { "scene",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        if (v.getType() != XmlRpcValue::TypeString)
+          refuse("scene", v, "the path of a scene YAML file");
+        p.scene = static_cast<std::string>(v);
+      } },
+    { "seed",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        if (v.getType() != XmlRpcValue::TypeInt)
+          refuse("seed", v, "an integer (the simulator's random seed)");
+        p.seed = static_cast<int>(v);
+      } },
+    { "real_time_factor",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        const std::string expected = "a number above 0 (simulated seconds per wall second)";
+        p.real_time_factor = readNumber("real_time_factor", v, expected);
+        if (!std::isfinite(p.real_time_factor) || !(p.real_time_factor > 0.0))
+          refuse("real_time_factor", v, expected);
+      } },
+    { "tf_rate_hz",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        const std::string expected = "a rate above 0 and at most 100 Hz";
+        p.tf_rate_hz = readNumber("tf_rate_hz", v, expected);
+        if (!(p.tf_rate_hz > 0.0) || !(p.tf_rate_hz <= 100.0))
+          refuse("tf_rate_hz", v, expected);
+      } },
+    { "heartbeat_timeout_s",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        const std::string expected = "a time above 0 s (the arm stops when no heartbeat came for that long)";
+        p.heartbeat_timeout_s = readNumber("heartbeat_timeout_s", v, expected);
+        if (!std::isfinite(p.heartbeat_timeout_s) || !(p.heartbeat_timeout_s > 0.0))
+          refuse("heartbeat_timeout_s", v, expected);
+      } },
+    { "require_heartbeat",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        if (v.getType() != XmlRpcValue::TypeBoolean)
+          refuse("require_heartbeat", v, "true or false");
+        p.require_heartbeat = static_cast<bool>(v);
+      } },
+    { "arm_thread_priority",
+      [](XmlRpcValue& v, HardwareParameters& p)
+      {
+        const std::string expected = "0 (default scheduling) or a SCHED_FIFO priority 1-99";
+        if (v.getType() != XmlRpcValue::TypeInt || static_cast<int>(v) < 0 || static_cast<int>(v) > 99)
+          refuse("arm_thread_priority", v, expected);
+        p.arm_thread_priority = static_cast<int>(v);
+      } },
+  };
+  return known;
+}
+
+std::string joined(const std::vector<std::string>& names)
+{
+  std::string out;
+  for (const auto& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+/// The known name with the smallest edit distance to `unknown` (the first of equals).
+std::string closestKnown(const std::string& unknown)
+{
+  const std::vector<std::string>& known = knownHardwareParameters();
+  return *std::min_element(known.begin(), known.end(),
+                           [&](const std::string& a, const std::string& b)
+                           { return editDistance(unknown, a) < editDistance(unknown, b); });
+}
+}  // namespace
+
+const std::vector<std::string>& knownHardwareParameters()
+{
+  static const std::vector<std::string> names = []
+  {
+    std::vector<std::string> out;
+    for (const auto& k : knownParameterReaders())
+      out.push_back(k.name);
+    return out;
+  }();
+  return names;
+}
+
+HardwareParameters readHardwareParameters(const ros::NodeHandle& private_handle)
+{
+  HardwareParameters params;
+  // The whole private namespace at once: one call to the master, and its names, so that an
+  // unknown one is refused rather than ignored for a default.
+  XmlRpcValue all;
+  if (!ros::param::get(private_handle.getNamespace(), all))
+    return params;  // no private parameters: the defaults
+  if (all.getType() != XmlRpcValue::TypeStruct)
+    throw std::runtime_error("the private namespace " + private_handle.getNamespace() +
+                             " is itself a parameter; expected a namespace of parameters");
+  for (auto& entry : all)
+  {
+    const auto& known = knownParameterReaders();
+    const auto reader =
+        std::find_if(known.begin(), known.end(), [&](const KnownParameter& k) { return k.name == entry.first; });
+    if (reader == known.end())
+      throw std::runtime_error("unknown parameter ~" + entry.first + "; the closest known one is ~" +
+                               closestKnown(entry.first) + " (known: " + joined(knownHardwareParameters()) + ")");
+    reader->read(entry.second, params);
+  }
+  return params;
+}
+
+}  // namespace adaptive_bt::nodelets
