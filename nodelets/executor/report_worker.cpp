@@ -8,7 +8,10 @@ namespace adaptive_bt::nodelets
 {
 namespace fs = std::filesystem;
 
-ReportWorker::ReportWorker(std::string name) : name_(std::move(name)), thread_([this] { run(); }) {}
+ReportWorker::ReportWorker(std::string name, report::RunReportWriter writer)
+    : name_(std::move(name)), writer_(std::move(writer)), thread_([this] { run(); })
+{
+}
 
 ReportWorker::~ReportWorker()
 {

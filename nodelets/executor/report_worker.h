@@ -20,8 +20,9 @@ namespace adaptive_bt::nodelets
 class ReportWorker
 {
 public:
-  /// `name`: the executor's, for the log.
-  explicit ReportWorker(std::string name);
+  /// `name`: the executor's, for the log; `writer` writes each report (a test names its plot
+  /// tool there).
+  explicit ReportWorker(std::string name, report::RunReportWriter writer = report::RunReportWriter());
   /// Finishes the report being written; the queued ones are dropped (and logged).
   ~ReportWorker();
   ReportWorker(const ReportWorker&) = delete;

@@ -72,19 +72,36 @@ void RunReportWriter::write(const RunReportRequest& request) const
 
 void RunReportWriter::plot(const std::string& json_path, const std::string& png_path, const std::string& log_path) const
 {
+  // The child has only stdin (/dev/null), stdout and stderr (the log): a host's other
+  // descriptors (a nodelet manager's sockets, its files) are not inherited, so the plot does
+  // not keep them open. It runs in a process group of its own, so a Ctrl-C to the host's group
+  // (roslaunch's terminal) does not cut a plot short: the host waits for it (bounded below).
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
+  // The signals the host blocks or ignores are back to their defaults in the child, so that a
+  // signal to its group acts on it as on any process.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  sigset_t none, all;
+  sigemptyset(&none);
+  sigfillset(&all);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &all);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   std::vector<std::string> args = { python_, plot_tool_, json_path, png_path };
   std::vector<char*> argv;
   for (auto& a : args)
     argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, python_.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, python_.c_str(), &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (rc != 0)
     throw ReportError("cannot start " + python_ + " " + plot_tool_ + ": " + std::strerror(rc));
   // Bounded: a plot that hangs must not keep a host's report worker forever.
@@ -99,7 +116,7 @@ void RunReportWriter::plot(const std::string& json_path, const std::string& png_
       throw ReportError("waiting for " + plot_tool_ + ": " + std::strerror(errno));
     if (std::chrono::steady_clock::now() > deadline)
     {
-      kill(pid, SIGKILL);
+      kill(-pid, SIGKILL);  // its group: the tool and anything it started
       waitpid(pid, &status, 0);
       throw ReportError(plot_tool_ + " did not finish within " + std::to_string(int(plot_timeout_s_)) +
                         " s and was killed; its log: " + log_path);

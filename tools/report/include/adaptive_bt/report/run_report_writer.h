@@ -20,7 +20,9 @@ struct RunReportRequest
 /// Writes a run's report from the experience store: `attempts.md`, `timeline.json` (the
 /// export the plot reads) and `timeline.png`, drawn by tools/plot_timeline.py with Debian's
 /// matplotlib in a child process (posix_spawn: safe from a multithreaded process such as a
-/// nodelet manager; its stderr goes to `plot.log`). Blocking: it reads the store and waits
+/// nodelet manager; its stdout and stderr go to `plot.log`). The child has no other file
+/// descriptor of the host's (stdin is /dev/null) and a process group of its own, so it neither
+/// holds the host's sockets open nor takes a Ctrl-C meant for the host's group. Blocking: it reads the store and waits
 /// for the plot (at most `plot_timeout_s`), so a ROS host calls it off its tick thread.
 class RunReportWriter
 {
