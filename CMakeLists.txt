@@ -604,6 +604,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     add_rostest(test/integration/executor_sigint.test DEPENDENCIES executor_heartbeat_rostest)
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_sigint.test PROPERTIES
       ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+    # launch/bringup.launch refuses sim:=false without hardware:=, and hardware:= with sim:=true.
+    add_test(NAME bringup_launch_refusals_test COMMAND /bin/bash
+      ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bringup_launch_refusals_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(bringup_launch_refusals_test PROPERTIES TIMEOUT 120
+      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
     # `make run` in CI, shortened (tools/run_demo.sh at three times real time, a fresh
     # experience store): fails on FAILURE, a missing summary line or a process left behind.
     add_test(NAME run_demo_ci_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/run_demo_ci_test.sh

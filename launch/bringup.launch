@@ -14,8 +14,9 @@
          record            true: a rosbag of the run's topics, one per launch: `bag` is the
                            prefix, rosbag adds the start time (bag_2026-12-15-11-28-04.bag)
          sim               false: no simulator and no /clock; name your Hardware plugin in
-                           `hardware` (none for the real Z1 ships here)
-         hardware          the Hardware plugin's lookup name (default with sim: adaptive_bt/SimHardware)
+                           `hardware` (none for the real Z1 ships here): refused without it
+         hardware          the Hardware plugin's lookup name, with sim:=false only (the
+                           simulator, adaptive_bt/SimHardware, with sim:=true: another is refused)
          plugins           node libraries and adaptive plugins to load by lookup name, a list
          run               the experience store's run name for these trials -->
   <arg name="tree"/>
@@ -31,13 +32,22 @@
   <arg name="run" default="bringup"/>
   <arg name="manager" default="adaptive_bt_manager"/>
 
+  <!-- Refused before anything starts (roslaunch exits 1): sim:=false without hardware:=, and a
+       hardware:= driver other than the simulator with sim:=true. roslaunch has no tag that
+       fails; an arg that does not exist stops it with "[FILE] requires the 'NAME' arg to be
+       set", so NAME, looked up by $(eval arg(...)), carries what to pass. -->
+  <param if="$(eval not sim and hardware == '')" name="refused_sim_false_without_hardware"
+         value="$(eval arg('hardware:=PKG/CLASS (sim:=false starts no simulator: name the lookup name of your Hardware plugin; no driver for the real Z1 ships here)'))"/>
+  <param if="$(eval sim and hardware not in ('', 'adaptive_bt/SimHardware'))" name="refused_hardware_with_sim"
+         value="$(eval arg('sim:=false (hardware:=' + str(hardware) + ' names a driver, and sim:=true runs the simulator, adaptive_bt/SimHardware: pass sim:=false with your driver, or leave hardware:= out to simulate)'))"/>
+
   <!-- The manager, the hardware, perception and planning. -->
   <include file="$(find adaptive_bt)/launch/sim_hardware.launch">
     <arg name="scene" value="$(arg scene)"/>
     <arg name="rtf" value="$(arg real_time_factor)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_sim_time" value="$(arg sim)"/>
-    <arg name="hardware" value="$(eval hardware if hardware else ('adaptive_bt/SimHardware' if sim else ''))"/>
+    <arg name="hardware" value="$(eval hardware if hardware else 'adaptive_bt/SimHardware')"/>
   </include>
 
   <!-- The executor: perception and planning built in (it takes goals once both are up), the
