@@ -5,7 +5,6 @@
 #include <nodelet/NodeletList.h>
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
-#include <rosgraph_msgs/Log.h>
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +14,7 @@
 #include <thread>
 
 #include "executor_test_helpers.h"
+#include "fatal_messages.h"
 
 namespace
 {
@@ -34,43 +34,7 @@ bool loadExecutor(const std::string& name, const std::function<void(ros::NodeHan
   return ros::service::call("/manager/load_nodelet", load) && load.response.success;
 }
 
-/// The fatal messages on /rosout.
-class FatalMessages
-{
-public:
-  explicit FatalMessages(ros::NodeHandle& nh) : log_(nh, "/rosout") {}
-  /// The first fatal message containing `text`, or "" when none came within `wall_s`.
-  std::string find(const std::string& text, double wall_s) const
-  {
-    std::string found;
-    waitFor(
-        [&]
-        {
-          for (const auto& m : log_.history())
-            if (m.level == rosgraph_msgs::Log::FATAL && m.msg.find(text) != std::string::npos)
-            {
-              found = m.msg;
-              return true;
-            }
-          return false;
-        },
-        wall_s);
-    return found;
-  }
-  std::vector<std::string> allFatal() const
-  {
-    std::vector<std::string> out;
-    for (const auto& m : log_.history())
-      if (m.level == rosgraph_msgs::Log::FATAL)
-        out.push_back(m.msg);
-    return out;
-  }
-
-private:
-  abt_test::LatestMessage<rosgraph_msgs::Log> log_;
-};
-
-std::unique_ptr<FatalMessages> g_fatal;
+std::unique_ptr<abt_test::FatalMessages> g_fatal;
 
 struct BadCase
 {
@@ -142,11 +106,44 @@ TEST(ExecutorPlugins, AnIntegratorsStrategyRunsUnderTheExecutorByLookupName)
   EXPECT_TRUE(goal.sawStrategy("counting"));
 }
 
+TEST(ExecutorPlugins, AnIntegratorsResourceProviderGivesItsStrategyANewKindOfResource)
+{
+  // /press_executor loads adaptive_bt_test_plugins/SimulatedForceSensorProvider from its
+  // ~resource_providers, which reads ~force_sensor/stiffness_n_per_mm (3 N/mm); the integrator's
+  // strategy presses 0.5 mm per tick with the sensor it added and the condition wants 10 N.
+  ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
+  abt_test::RunTaskClient client("/press_executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0))
+      << "no RunTask server on /press_executor/run_task; its start said: "
+      << g_fatal->find("executor '/press_executor'", 0.1);
+  abt_test::RunTaskGoal goal(client);
+  goal.send("", {});
+  ASSERT_TRUE(goal.waitDone(60.0));
+  ASSERT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
+  const auto result = goal.result();
+  ASSERT_EQ(result->tasks.size(), 1u);
+  EXPECT_EQ(result->tasks[0].task, "press_task");
+  EXPECT_TRUE(result->tasks[0].success) << result->tasks[0].exit_reason;
+  EXPECT_EQ(result->tasks[0].counted_attempts, 1);
+  // The force came at the depth the configured stiffness gives: 3 N/mm x 3.5 mm = 10.5 N, the
+  // first step at or over 10 N. At another stiffness it would come at another depth (3.0 mm at
+  // 4 N/mm), or not at all before the strategy gives up at 6 mm (below 1.67 N/mm).
+  const auto feedback = goal.feedback();
+  ASSERT_FALSE(feedback.empty());
+  ASSERT_EQ(feedback.back().tasks.size(), 1u);
+  const adaptive_bt::TaskProgress& ended = feedback.back().tasks[0];
+  EXPECT_EQ(ended.strategy, "press");
+  EXPECT_EQ(ended.ended_outcome, "task_complete");
+  EXPECT_NE(ended.ended_by.find("force_reached"), std::string::npos) << ended.ended_by;
+  EXPECT_NE(ended.end_reason.find("contact force 10.5 N >= 10.0 N at 3.5 mm"), std::string::npos) << ended.end_reason;
+}
+
 TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
 {
   ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
   const std::string good_tree = privateParam("good_tree");
   const std::vector<std::string> good_plugins = { "adaptive_bt_test_plugins/CounterNodes" };
+  const std::string press_tree = privateParam("press_tree");
   const std::vector<BadCase> cases = {
     { "/no_tree_executor", [](ros::NodeHandle&) {}, "parameter ~tree: not set; expected a string" },
     { "/missing_file_executor", [](ros::NodeHandle& p) { p.setParam("tree", "/nonexistent/tree.xml"); },
@@ -192,6 +189,20 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
         p.setParam("resource_providers", std::vector<std::string> { "no_pkg/NoProvider" });
       },
       "parameter ~resource_providers[0]: unknown resource provider 'no_pkg/NoProvider'" },
+    // An integrator's provider whose parameter is missing, and its strategy without it.
+    { "/no_stiffness_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", press_tree);
+        p.setParam("resource_providers",
+                   std::vector<std::string> { "adaptive_bt_test_plugins/SimulatedForceSensorProvider" });
+      },
+      "parameter ~resource_providers[0]: resource provider 'simulated_force_sensor_provider' "
+      "(adaptive_bt_test_plugins/SimulatedForceSensorProvider) failed: parameter "
+      "/no_stiffness_executor/simulated_force_sensor_provider/stiffness_n_per_mm is not set; expected the "
+      "contact's stiffness in N/mm, a number above 0" },
+    { "/no_provider_executor", [&](ros::NodeHandle& p) { p.setParam("tree", press_tree); },
+      "needs a resource of type adaptive_bt_test_plugins::SimulatedForceSensor, which this host does not provide" },
   };
   for (const BadCase& c : cases)
   {
@@ -201,10 +212,7 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
     ASSERT_FALSE(message.empty()) << c.name << ": no fatal message";
     EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << " said: " << message;
     // One message per start.
-    int count = 0;
-    for (const auto& m : g_fatal->allFatal())
-      count += m.find(prefix) != std::string::npos;
-    EXPECT_EQ(count, 1) << c.name;
+    EXPECT_EQ(g_fatal->count(prefix), 1) << c.name;
   }
   // The unknown plugin's message lists what is declared, the integrator's among them.
   const std::string unknown = g_fatal->find("no_pkg/NoNodes", 1.0);
@@ -248,7 +256,7 @@ int main(int argc, char** argv)
   ros::AsyncSpinner spinner(2);
   spinner.start();
   ros::NodeHandle nh;
-  g_fatal = std::make_unique<FatalMessages>(nh);
+  g_fatal = std::make_unique<abt_test::FatalMessages>(nh);
   // The manager's log publisher must be connected before the first bad start logs.
   waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
   ros::WallDuration(1.0).sleep();
