@@ -3,7 +3,6 @@
 // naming what is wrong and where, and the manager and the other nodelets keep running.
 #include <gtest/gtest.h>
 #include <nodelet/NodeletList.h>
-#include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -14,7 +13,7 @@
 #include <thread>
 
 #include "executor_test_helpers.h"
-#include "fatal_messages.h"
+#include "nodelet_start_checks.h"
 
 namespace
 {
@@ -26,22 +25,10 @@ using abt_test::privateParam;
 /// parameters `set` writes.
 bool loadExecutor(const std::string& name, const std::function<void(ros::NodeHandle&)>& set)
 {
-  ros::NodeHandle private_ns(name);
-  set(private_ns);
-  nodelet::NodeletLoad load;
-  load.request.name = name;
-  load.request.type = "adaptive_bt/ExecutorNodelet";
-  return ros::service::call("/manager/load_nodelet", load) && load.response.success;
+  return abt_test::loadNodelet(name, "adaptive_bt/ExecutorNodelet", set);
 }
 
 std::unique_ptr<abt_test::FatalMessages> g_fatal;
-
-struct BadCase
-{
-  std::string name;
-  std::function<void(ros::NodeHandle&)> set;
-  std::string expected;  ///< after "executor 'NAME': cannot start: "
-};
 
 }  // namespace
 
@@ -144,7 +131,7 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
   const std::string good_tree = privateParam("good_tree");
   const std::vector<std::string> good_plugins = { "adaptive_bt_test_plugins/CounterNodes" };
   const std::string press_tree = privateParam("press_tree");
-  const std::vector<BadCase> cases = {
+  const std::vector<abt_test::BadStart> cases = {
     { "/no_tree_executor", [](ros::NodeHandle&) {}, "parameter ~tree: not set; expected a string" },
     { "/missing_file_executor", [](ros::NodeHandle& p) { p.setParam("tree", "/nonexistent/tree.xml"); },
       "parameter ~tree: the tree does not load: /nonexistent/tree.xml: cannot read the tree file" },
@@ -204,7 +191,7 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
     { "/no_provider_executor", [&](ros::NodeHandle& p) { p.setParam("tree", press_tree); },
       "needs a resource of type adaptive_bt_test_plugins::SimulatedForceSensor, which this host does not provide" },
   };
-  for (const BadCase& c : cases)
+  for (const abt_test::BadStart& c : cases)
   {
     ASSERT_TRUE(loadExecutor(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
     const std::string prefix = "executor '" + c.name + "': cannot start: ";
@@ -257,9 +244,7 @@ int main(int argc, char** argv)
   spinner.start();
   ros::NodeHandle nh;
   g_fatal = std::make_unique<abt_test::FatalMessages>(nh);
-  // The manager's log publisher must be connected before the first bad start logs.
-  waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
-  ros::WallDuration(1.0).sleep();
+  abt_test::waitForManagerLog();
   const int status = RUN_ALL_TESTS();
   g_fatal.reset();
   return status;

@@ -3,7 +3,6 @@
 // and what was expected, or the closest known name; the manager stays up, and a nodelet with
 // every parameter set correctly starts.
 #include <gtest/gtest.h>
-#include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 
@@ -12,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "fatal_messages.h"
 #include "hardware_test_helpers.h"
+#include "nodelet_start_checks.h"
 
 namespace
 {
@@ -32,20 +31,8 @@ std::string scenePath()
 /// `set` writes.
 bool loadHardware(const std::string& name, const std::function<void(ros::NodeHandle&)>& set)
 {
-  ros::NodeHandle private_ns(name);
-  set(private_ns);
-  nodelet::NodeletLoad load;
-  load.request.name = name;
-  load.request.type = "adaptive_bt/HardwareNodelet";
-  return ros::service::call("/manager/load_nodelet", load) && load.response.success;
+  return abt_test::loadNodelet(name, "adaptive_bt/HardwareNodelet", set);
 }
-
-struct BadCase
-{
-  std::string name;
-  std::function<void(ros::NodeHandle&)> set;
-  std::string expected;  ///< after "hardware nodelet 'NAME': cannot start: "
-};
 
 const char* const kKnown =
     "(known: hardware, scene, seed, real_time_factor, tf_rate_hz, heartbeat_timeout_s, require_heartbeat, "
@@ -57,7 +44,7 @@ TEST(HardwareParameters, AWrongOrUnknownParameterFailsTheStartNamingIt)
   ASSERT_TRUE(waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0));
   const std::string scene = scenePath();
   ASSERT_FALSE(scene.empty());
-  const std::vector<BadCase> cases = {
+  const std::vector<abt_test::BadStart> cases = {
     { "/negative_rtf_hardware",
       [&](ros::NodeHandle& p)
       {
@@ -119,7 +106,7 @@ TEST(HardwareParameters, AWrongOrUnknownParameterFailsTheStartNamingIt)
       },
       std::string("unknown parameter ~realtime_factor; the closest known one is ~real_time_factor ") + kKnown },
   };
-  for (const BadCase& c : cases)
+  for (const abt_test::BadStart& c : cases)
   {
     ASSERT_TRUE(loadHardware(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
     const std::string prefix = "hardware nodelet '" + c.name + "': cannot start: ";
@@ -161,9 +148,7 @@ int main(int argc, char** argv)
   spinner.start();
   ros::NodeHandle nh;
   g_fatal = std::make_unique<abt_test::FatalMessages>(nh);
-  // The manager's log publisher must be connected before the first bad start logs.
-  waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
-  ros::WallDuration(1.0).sleep();
+  abt_test::waitForManagerLog();
   const int status = RUN_ALL_TESTS();
   g_fatal.reset();
   return status;

@@ -1,10 +1,13 @@
 #pragma once
 
-// The fatal messages on /rosout, for the rostests of starts that must fail with one message
-// naming what is wrong (the executor's and the hardware nodelet's bad parameters).
+// For the rostests of nodelet starts that must fail with one message naming what is wrong (the
+// executor's and the hardware nodelet's bad parameters): nodelets loaded into the test's
+// manager (/manager) with the private parameters a case sets, and the fatal messages on /rosout.
+#include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -13,6 +16,35 @@
 
 namespace abt_test
 {
+/// Loads the nodelet `type` as `name` into /manager, with the private parameters `set` writes;
+/// true when the manager loaded it (its start may still have failed: see FatalMessages).
+inline bool loadNodelet(const std::string& name, const std::string& type,
+                        const std::function<void(ros::NodeHandle&)>& set)
+{
+  ros::NodeHandle private_ns(name);
+  set(private_ns);
+  nodelet::NodeletLoad load;
+  load.request.name = name;
+  load.request.type = type;
+  return ros::service::call("/manager/load_nodelet", load) && load.response.success;
+}
+
+/// A start that must fail: the nodelet's name, the private parameters, the message expected.
+struct BadStart
+{
+  std::string name;
+  std::function<void(ros::NodeHandle&)> set;
+  std::string expected;
+};
+
+/// Waits for /manager, then a second more: the manager's log publisher must be connected to
+/// /rosout before the first bad start logs, or its message is lost.
+inline void waitForManagerLog()
+{
+  waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
+  ros::WallDuration(1.0).sleep();
+}
+
 class FatalMessages
 {
 public:
