@@ -110,8 +110,12 @@ TEST(HardwareParameters, AWrongOrUnknownParameterFailsTheStartNamingIt)
   {
     ASSERT_TRUE(loadHardware(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
     const std::string prefix = "hardware nodelet '" + c.name + "': cannot start: ";
-    const std::string message = g_fatal->find(prefix, 20.0);
-    ASSERT_FALSE(message.empty()) << c.name << ": no fatal message starting '" << prefix << "'";
+    const std::string message = g_fatal->find(prefix, 10.0);
+    if (message.empty())
+    {
+      ADD_FAILURE() << c.name << ": no fatal message starting '" << prefix << "'";
+      continue;
+    }
     EXPECT_EQ(message, prefix + c.expected) << c.name;
     EXPECT_EQ(g_fatal->count(prefix), 1) << c.name << ": one message per start";
   }
