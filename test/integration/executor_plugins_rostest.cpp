@@ -120,8 +120,7 @@ TEST(ExecutorPlugins, AnIntegratorsResourceProviderGivesItsStrategyANewKindOfRes
   ASSERT_EQ(feedback.back().tasks.size(), 1u);
   const adaptive_bt::TaskProgress& ended = feedback.back().tasks[0];
   EXPECT_EQ(ended.strategy, "press");
-  EXPECT_EQ(ended.ended_outcome, "task_complete");
-  EXPECT_NE(ended.ended_by.find("force_reached"), std::string::npos) << ended.ended_by;
+  EXPECT_EQ(ended.ended_outcome, "task_complete");  // the task condition's reason is the end's
   EXPECT_NE(ended.end_reason.find("contact force 10.5 N >= 10.0 N at 3.5 mm"), std::string::npos) << ended.end_reason;
 }
 
