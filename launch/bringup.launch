@@ -37,7 +37,7 @@
        fails; an arg that does not exist stops it with "[FILE] requires the 'NAME' arg to be
        set", so NAME, looked up by $(eval arg(...)), carries what to pass. -->
   <param if="$(eval not sim and hardware == '')" name="refused_sim_false_without_hardware"
-         value="$(eval arg('hardware:=PKG/CLASS (sim:=false starts no simulator: name the lookup name of your Hardware plugin; no driver for the real Z1 ships here)'))"/>
+         value="$(eval arg('hardware:=PKG/CLASS (sim:=false starts no simulator: pass the lookup name of your Hardware plugin; no driver for the real Z1 ships here)'))"/>
   <param if="$(eval sim and hardware not in ('', 'adaptive_bt/SimHardware'))" name="refused_hardware_with_sim"
          value="$(eval arg('sim:=false (hardware:=' + str(hardware) + ' names a driver, and sim:=true runs the simulator, adaptive_bt/SimHardware: pass sim:=false with your driver, or leave hardware:= out to simulate)'))"/>
 

@@ -30,7 +30,7 @@ expect_refused() {
     echo "FAIL $name: refused, but nodes were listed: $out"
     failures=$((failures + 1))
   else
-    echo "ok   $name: exit status $status: $(grep -m1 'RLException' <<<"$out")"
+    echo "ok   $name: exit status $status: $(grep -m1 'requires the' <<<"$out")"
   fi
 }
 
@@ -50,7 +50,7 @@ expect_accepted() {
 }
 
 expect_refused sim_false_without_hardware \
-  "requires the 'hardware:=PKG/CLASS (sim:=false starts no simulator: name the lookup name of your Hardware plugin" \
+  "requires the 'hardware:=PKG/CLASS (sim:=false starts no simulator: pass the lookup name of your Hardware plugin" \
   sim:=false
 expect_refused sim_false_with_empty_hardware "requires the 'hardware:=PKG/CLASS" sim:=false hardware:=
 expect_refused driver_with_sim \
