@@ -3,7 +3,6 @@
 #include <ros/param.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -64,15 +63,27 @@ struct KnownParameter
   std::function<void(XmlRpcValue&, HardwareParameters&)> read;
 };
 
+/// A number above 0 and at most `max` (finite) into `field`.
+KnownParameter positiveNumber(const std::string& name, double HardwareParameters::*field, const std::string& expected,
+                              double max = std::numeric_limits<double>::max())
+{
+  return { name, [name, field, expected, max](XmlRpcValue& v, HardwareParameters& p)
+           {
+             const double number = readNumber(name, v, expected);
+             if (!(number > 0.0) || !(number <= max))  // NaN and infinity too
+               refuse(name, v, expected);
+             p.*field = number;
+           } };
+}
+
 const std::vector<KnownParameter>& knownParameterReaders()
 {
   static const std::vector<KnownParameter> known = {
     { "hardware",
       [](XmlRpcValue& v, HardwareParameters& p)
       {
-        const std::string expected = "the Hardware plugin's lookup name, pkg/Class";
         if (v.getType() != XmlRpcValue::TypeString || static_cast<std::string>(v).empty())
-          refuse("hardware", v, expected);
+          refuse("hardware", v, "the Hardware plugin's lookup name, pkg/Class");
         p.hardware = static_cast<std::string>(v);
       } },
     { "scene",
@@ -89,30 +100,11 @@ const std::vector<KnownParameter>& knownParameterReaders()
           refuse("seed", v, "an integer (the simulator's random seed)");
         p.seed = static_cast<int>(v);
       } },
-    { "real_time_factor",
-      [](XmlRpcValue& v, HardwareParameters& p)
-      {
-        const std::string expected = "a number above 0 (simulated seconds per wall second)";
-        p.real_time_factor = readNumber("real_time_factor", v, expected);
-        if (!std::isfinite(p.real_time_factor) || !(p.real_time_factor > 0.0))
-          refuse("real_time_factor", v, expected);
-      } },
-    { "tf_rate_hz",
-      [](XmlRpcValue& v, HardwareParameters& p)
-      {
-        const std::string expected = "a rate above 0 and at most 100 Hz";
-        p.tf_rate_hz = readNumber("tf_rate_hz", v, expected);
-        if (!(p.tf_rate_hz > 0.0) || !(p.tf_rate_hz <= 100.0))
-          refuse("tf_rate_hz", v, expected);
-      } },
-    { "heartbeat_timeout_s",
-      [](XmlRpcValue& v, HardwareParameters& p)
-      {
-        const std::string expected = "a time above 0 s (the arm stops when no heartbeat came for that long)";
-        p.heartbeat_timeout_s = readNumber("heartbeat_timeout_s", v, expected);
-        if (!std::isfinite(p.heartbeat_timeout_s) || !(p.heartbeat_timeout_s > 0.0))
-          refuse("heartbeat_timeout_s", v, expected);
-      } },
+    positiveNumber("real_time_factor", &HardwareParameters::real_time_factor,
+                   "a number above 0 (simulated seconds per wall second)"),
+    positiveNumber("tf_rate_hz", &HardwareParameters::tf_rate_hz, "a rate above 0 and at most 100 Hz", 100.0),
+    positiveNumber("heartbeat_timeout_s", &HardwareParameters::heartbeat_timeout_s,
+                   "a time above 0 s (the arm stops when no heartbeat came for that long)"),
     { "require_heartbeat",
       [](XmlRpcValue& v, HardwareParameters& p)
       {

@@ -190,16 +190,7 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
     { "/no_provider_executor", [&](ros::NodeHandle& p) { p.setParam("tree", press_tree); },
       "needs a resource of type adaptive_bt_test_plugins::SimulatedForceSensor, which this host does not provide" },
   };
-  for (const abt_test::BadStart& c : cases)
-  {
-    ASSERT_TRUE(loadExecutor(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
-    const std::string prefix = "executor '" + c.name + "': cannot start: ";
-    const std::string message = g_fatal->find(prefix, 20.0);
-    ASSERT_FALSE(message.empty()) << c.name << ": no fatal message";
-    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << " said: " << message;
-    // One message per start.
-    EXPECT_EQ(g_fatal->count(prefix), 1) << c.name;
-  }
+  abt_test::expectStartsFail(*g_fatal, "adaptive_bt/ExecutorNodelet", "executor", cases, false);
   // The unknown plugin's message lists what is declared, the integrator's among them.
   const std::string unknown = g_fatal->find("no_pkg/NoNodes", 1.0);
   EXPECT_NE(unknown.find("adaptive_bt_test_plugins/CounterNodes"), std::string::npos) << unknown;
@@ -237,14 +228,5 @@ TEST(ExecutorPlugins, TheManagerAndTheOtherNodeletsStayUp)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "executor_plugins_rostest");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  ros::NodeHandle nh;
-  g_fatal = std::make_unique<abt_test::FatalMessages>(nh);
-  abt_test::waitForManagerLog();
-  const int status = RUN_ALL_TESTS();
-  g_fatal.reset();
-  return status;
+  return abt_test::runStartTests(argc, argv, "executor_plugins_rostest", g_fatal);
 }

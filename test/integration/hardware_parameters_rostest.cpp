@@ -44,81 +44,46 @@ TEST(HardwareParameters, AWrongOrUnknownParameterFailsTheStartNamingIt)
   ASSERT_TRUE(waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0));
   const std::string scene = scenePath();
   ASSERT_FALSE(scene.empty());
-  const std::vector<abt_test::BadStart> cases = {
-    { "/negative_rtf_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("real_time_factor", -1.0);
-      },
+  // Each nodelet has a scene (SimHardware needs one) and one parameter that is wrong.
+  struct WrongParameter
+  {
+    std::string nodelet;
+    std::string parameter;
+    XmlRpc::XmlRpcValue value;
+    std::string expected;
+  };
+  const std::vector<WrongParameter> wrong = {
+    { "/negative_rtf_hardware", "real_time_factor", -1.0,
       "parameter ~real_time_factor is -1; expected a number above 0 (simulated seconds per wall second)" },
-    { "/fast_tf_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("tf_rate_hz", 150.0);
-      },
+    { "/fast_tf_hardware", "tf_rate_hz", 150.0,
       "parameter ~tf_rate_hz is 150; expected a rate above 0 and at most 100 Hz" },
-    { "/zero_heartbeat_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("heartbeat_timeout_s", 0);
-      },
+    { "/zero_heartbeat_hardware", "heartbeat_timeout_s", 0,
       "parameter ~heartbeat_timeout_s is 0; expected a time above 0 s (the arm stops when no heartbeat came for "
       "that long)" },
     // A value of the wrong type was taken for the default before.
-    { "/text_rtf_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("real_time_factor", std::string("fast"));
-      },
+    { "/text_rtf_hardware", "real_time_factor", std::string("fast"),
       "parameter ~real_time_factor is the string 'fast'; expected a number above 0 (simulated seconds per wall "
       "second)" },
-    { "/text_heartbeat_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("require_heartbeat", std::string("no"));
-      },
+    { "/text_heartbeat_hardware", "require_heartbeat", std::string("no"),
       "parameter ~require_heartbeat is the string 'no'; expected true or false" },
-    { "/priority_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("arm_thread_priority", 120);
-      },
+    { "/priority_hardware", "arm_thread_priority", 120,
       "parameter ~arm_thread_priority is 120; expected 0 (default scheduling) or a SCHED_FIFO priority 1-99" },
     // A misspelt name was ignored before, and the default used.
-    { "/misspelt_heartbeat_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("heartbeat_timout_s", 0.3);
-      },
+    { "/misspelt_heartbeat_hardware", "heartbeat_timout_s", 0.3,
       std::string("unknown parameter ~heartbeat_timout_s; the closest known one is ~heartbeat_timeout_s ") + kKnown },
-    { "/misspelt_rtf_hardware",
-      [&](ros::NodeHandle& p)
-      {
-        p.setParam("scene", scene);
-        p.setParam("realtime_factor", 2.0);
-      },
+    { "/misspelt_rtf_hardware", "realtime_factor", 2.0,
       std::string("unknown parameter ~realtime_factor; the closest known one is ~real_time_factor ") + kKnown },
   };
-  for (const abt_test::BadStart& c : cases)
-  {
-    ASSERT_TRUE(loadHardware(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
-    const std::string prefix = "hardware nodelet '" + c.name + "': cannot start: ";
-    const std::string message = g_fatal->find(prefix, 10.0);
-    if (message.empty())
-    {
-      ADD_FAILURE() << c.name << ": no fatal message starting '" << prefix << "'";
-      continue;
-    }
-    EXPECT_EQ(message, prefix + c.expected) << c.name;
-    EXPECT_EQ(g_fatal->count(prefix), 1) << c.name << ": one message per start";
-  }
+  std::vector<abt_test::BadStart> cases;
+  for (const WrongParameter& w : wrong)
+    cases.push_back({ w.nodelet,
+                      [&scene, w](ros::NodeHandle& p)
+                      {
+                        p.setParam("scene", scene);
+                        p.setParam(w.parameter, w.value);
+                      },
+                      w.expected });
+  abt_test::expectStartsFail(*g_fatal, "adaptive_bt/HardwareNodelet", "hardware nodelet", cases, true);
 }
 
 TEST(HardwareParameters, EveryKnownParameterSetStarts)
@@ -146,14 +111,5 @@ TEST(HardwareParameters, EveryKnownParameterSetStarts)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "hardware_parameters_rostest");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  ros::NodeHandle nh;
-  g_fatal = std::make_unique<abt_test::FatalMessages>(nh);
-  abt_test::waitForManagerLog();
-  const int status = RUN_ALL_TESTS();
-  g_fatal.reset();
-  return status;
+  return abt_test::runStartTests(argc, argv, "hardware_parameters_rostest", g_fatal);
 }

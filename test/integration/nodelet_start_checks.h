@@ -3,11 +3,13 @@
 // For the rostests of nodelet starts that must fail with one message naming what is wrong (the
 // executor's and the hardware nodelet's bad parameters): nodelets loaded into the test's
 // manager (/manager) with the private parameters a case sets, and the fatal messages on /rosout.
+#include <gtest/gtest.h>
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -94,5 +96,45 @@ private:
   std::vector<std::string> fatal_;  // under mutex_
   ros::Subscriber sub_;
 };
+
+/// Loads each of `cases` as the nodelet `type` and expects one fatal message from its start:
+/// "WHO 'NAME': cannot start: " followed by its `expected` text (all the rest with `whole`,
+/// else somewhere in it).
+inline void expectStartsFail(const FatalMessages& fatal, const std::string& type, const std::string& who,
+                             const std::vector<BadStart>& cases, bool whole)
+{
+  for (const BadStart& c : cases)
+  {
+    ASSERT_TRUE(loadNodelet(c.name, type, c.set)) << c.name << ": the manager did not load the nodelet";
+    const std::string prefix = who + " '" + c.name + "': cannot start: ";
+    const std::string message = fatal.find(prefix, 20.0);
+    if (message.empty())
+    {
+      ADD_FAILURE() << c.name << ": no fatal message starting \"" << prefix << "\"";
+      continue;
+    }
+    if (whole)
+      EXPECT_EQ(message, prefix + c.expected) << c.name;
+    else
+      EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << " said: " << message;
+    EXPECT_EQ(fatal.count(prefix), 1) << c.name << ": one message per start";
+  }
+}
+
+/// The main() of such a rostest: ROS under `node_name` with two spinner threads, `fatal`
+/// listening (and the manager's log connected) before the first test, then the tests.
+inline int runStartTests(int argc, char** argv, const std::string& node_name, std::unique_ptr<FatalMessages>& fatal)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node_name);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::NodeHandle nh;
+  fatal = std::make_unique<FatalMessages>(nh);
+  waitForManagerLog();
+  const int status = RUN_ALL_TESTS();
+  fatal.reset();
+  return status;
+}
 
 }  // namespace abt_test
