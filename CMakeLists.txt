@@ -280,6 +280,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # loaded into a manager.
   add_library(adaptive_bt_nodelets
     nodelets/hardware/hardware_nodelet.cpp
+    nodelets/hardware/hardware_parameters.cpp
     nodelets/hardware/sim_camera_exposure.cpp
     nodelets/hardware/sim_hardware.cpp
     nodelets/perception/perception_nodelet.cpp
@@ -536,6 +537,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     abt_add_unit_test(wrist_device_state_source_test test/unit/wrist_device_state_source_test.cpp)
     target_include_directories(wrist_device_state_source_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
     target_link_libraries(wrist_device_state_source_test adaptive_bt_executor_ros adaptive_bt_lockstep)
+    # The executor's report worker: the plot child's descriptors and process group.
+    abt_add_unit_test(report_worker_test test/unit/report_worker_test.cpp)
+    target_include_directories(report_worker_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+    target_link_libraries(report_worker_test adaptive_bt_executor_ros)
     abt_add_unit_test(camera_messages_test test/unit/camera_messages_test.cpp)
     target_include_directories(camera_messages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/perception)
     target_link_libraries(camera_messages_test adaptive_bt_perception ${catkin_LIBRARIES})
@@ -546,6 +551,14 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     target_link_libraries(hardware_rostest ${catkin_LIBRARIES} GTest::gtest)
     add_dependencies(hardware_rostest adaptive_bt_nodelets ${PROJECT_NAME}_generate_messages_cpp)
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_nodelet.test PROPERTIES
+      ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+
+    # The hardware nodelet's private parameters: a wrong or unknown one fails the start, named.
+    add_rostest_gtest(hardware_parameters_rostest test/integration/hardware_parameters.test
+      test/integration/hardware_parameters_rostest.cpp)
+    target_link_libraries(hardware_parameters_rostest ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(hardware_parameters_rostest adaptive_bt_nodelets)
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_hardware_parameters.test PROPERTIES
       ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
 
     # The hardware nodelet on ScriptedHardware (test/test_plugins): backend faults, and goals
@@ -592,6 +605,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     add_rostest(test/integration/executor_sigint.test DEPENDENCIES executor_heartbeat_rostest)
     set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_sigint.test PROPERTIES
       ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
+    # launch/bringup.launch refuses sim:=false without hardware:=, and hardware:= with sim:=true.
+    add_test(NAME bringup_launch_refusals_test COMMAND /bin/bash
+      ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bringup_launch_refusals_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(bringup_launch_refusals_test PROPERTIES TIMEOUT 120
+      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home")
     # `make run` in CI, shortened (tools/run_demo.sh at three times real time, a fresh
     # experience store): fails on FAILURE, a missing summary line or a process left behind.
     add_test(NAME run_demo_ci_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/run_demo_ci_test.sh

@@ -14,10 +14,14 @@
          record            true: a rosbag of the run's topics, one per launch: `bag` is the
                            prefix, rosbag adds the start time (bag_2026-12-15-11-28-04.bag)
          sim               false: no simulator and no /clock; name your Hardware plugin in
-                           `hardware` (none for the real Z1 ships here)
-         hardware          the Hardware plugin's lookup name (default with sim: adaptive_bt/SimHardware)
+                           `hardware` (none for the real Z1 ships here): refused without it
+         hardware          the Hardware plugin's lookup name, with sim:=false only (the
+                           simulator, adaptive_bt/SimHardware, with sim:=true: another is refused)
          plugins           node libraries and adaptive plugins to load by lookup name, a list
-         run               the experience store's run name for these trials -->
+         run               the experience store's run name for these trials
+         rt_priority       0 (default): default scheduling; 1-99: SCHED_FIFO for the executor's
+                           tick thread and the hardware's arm thread, the stop path (needs
+                           CAP_SYS_NICE or an rtprio limit, else a warning; docs/performance.md) -->
   <arg name="tree"/>
   <arg name="scene" default="$(find adaptive_bt)/config/scenes/needle_valve.yaml"/>
   <arg name="device" default=""/>
@@ -30,6 +34,16 @@
   <arg name="plugins" default="[]"/>
   <arg name="run" default="bringup"/>
   <arg name="manager" default="adaptive_bt_manager"/>
+  <arg name="rt_priority" default="0"/>
+
+  <!-- Refused before anything starts (roslaunch exits 1): sim:=false without hardware:=, and a
+       hardware:= driver other than the simulator with sim:=true. roslaunch has no tag that
+       fails; an arg that does not exist stops it with "[FILE] requires the 'NAME' arg to be
+       set", so NAME, looked up by $(eval arg(...)), carries what to pass. -->
+  <param if="$(eval not sim and hardware == '')" name="refused_sim_false_without_hardware"
+         value="$(eval arg('hardware:=PKG/CLASS (sim:=false starts no simulator: pass the lookup name of your Hardware plugin; no driver for the real Z1 ships here)'))"/>
+  <param if="$(eval sim and hardware not in ('', 'adaptive_bt/SimHardware'))" name="refused_hardware_with_sim"
+         value="$(eval arg('sim:=false (hardware:=' + str(hardware) + ' names a driver, and sim:=true runs the simulator, adaptive_bt/SimHardware: pass sim:=false with your driver, or leave hardware:= out to simulate)'))"/>
 
   <!-- The manager, the hardware, perception and planning. -->
   <include file="$(find adaptive_bt)/launch/sim_hardware.launch">
@@ -37,7 +51,8 @@
     <arg name="rtf" value="$(arg real_time_factor)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_sim_time" value="$(arg sim)"/>
-    <arg name="hardware" value="$(eval hardware if hardware else ('adaptive_bt/SimHardware' if sim else ''))"/>
+    <arg name="hardware" value="$(eval hardware if hardware else 'adaptive_bt/SimHardware')"/>
+    <arg name="rt_priority" value="$(arg rt_priority)"/>
   </include>
 
   <!-- The executor: perception and planning built in (it takes goals once both are up), the
@@ -49,6 +64,7 @@
     <param name="run" value="$(arg run)"/>
     <rosparam param="plugins" subst_value="true">$(arg plugins)</rosparam>
     <param name="wait_for_perception_planning" value="true"/>
+    <param name="tick_thread_priority" value="$(arg rt_priority)"/>
     <rosparam if="$(eval device != '')" param="resource_providers">
       [{name: device_state, type: adaptive_bt/WristDeviceStateProvider}]</rosparam>
     <param if="$(eval device != '')" name="device_state/device" value="$(arg device)"/>

@@ -12,6 +12,8 @@
   <arg name="perception_planning" default="true"/>
   <arg name="hardware" default="adaptive_bt/SimHardware"/>
   <arg name="use_sim_time" default="true"/>
+  <!-- SCHED_FIFO priority of the hardware's arm thread (the direct stop); 0: default scheduling -->
+  <arg name="rt_priority" default="0"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="hardware" output="screen"
@@ -20,6 +22,7 @@
     <param name="scene" value="$(arg scene)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
     <param name="heartbeat_timeout_s" value="0.5"/>
+    <param name="arm_thread_priority" value="$(arg rt_priority)"/>
   </node>
   <group if="$(arg perception_planning)">
     <node pkg="nodelet" type="nodelet" name="perception" output="screen"

@@ -3,9 +3,7 @@
 // naming what is wrong and where, and the manager and the other nodelets keep running.
 #include <gtest/gtest.h>
 #include <nodelet/NodeletList.h>
-#include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
-#include <rosgraph_msgs/Log.h>
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +13,7 @@
 #include <thread>
 
 #include "executor_test_helpers.h"
+#include "nodelet_start_checks.h"
 
 namespace
 {
@@ -26,58 +25,10 @@ using abt_test::privateParam;
 /// parameters `set` writes.
 bool loadExecutor(const std::string& name, const std::function<void(ros::NodeHandle&)>& set)
 {
-  ros::NodeHandle private_ns(name);
-  set(private_ns);
-  nodelet::NodeletLoad load;
-  load.request.name = name;
-  load.request.type = "adaptive_bt/ExecutorNodelet";
-  return ros::service::call("/manager/load_nodelet", load) && load.response.success;
+  return abt_test::loadNodelet(name, "adaptive_bt/ExecutorNodelet", set);
 }
 
-/// The fatal messages on /rosout.
-class FatalMessages
-{
-public:
-  explicit FatalMessages(ros::NodeHandle& nh) : log_(nh, "/rosout") {}
-  /// The first fatal message containing `text`, or "" when none came within `wall_s`.
-  std::string find(const std::string& text, double wall_s) const
-  {
-    std::string found;
-    waitFor(
-        [&]
-        {
-          for (const auto& m : log_.history())
-            if (m.level == rosgraph_msgs::Log::FATAL && m.msg.find(text) != std::string::npos)
-            {
-              found = m.msg;
-              return true;
-            }
-          return false;
-        },
-        wall_s);
-    return found;
-  }
-  std::vector<std::string> allFatal() const
-  {
-    std::vector<std::string> out;
-    for (const auto& m : log_.history())
-      if (m.level == rosgraph_msgs::Log::FATAL)
-        out.push_back(m.msg);
-    return out;
-  }
-
-private:
-  abt_test::LatestMessage<rosgraph_msgs::Log> log_;
-};
-
-std::unique_ptr<FatalMessages> g_fatal;
-
-struct BadCase
-{
-  std::string name;
-  std::function<void(ros::NodeHandle&)> set;
-  std::string expected;  ///< after "executor 'NAME': cannot start: "
-};
+std::unique_ptr<abt_test::FatalMessages> g_fatal;
 
 }  // namespace
 
@@ -142,12 +93,44 @@ TEST(ExecutorPlugins, AnIntegratorsStrategyRunsUnderTheExecutorByLookupName)
   EXPECT_TRUE(goal.sawStrategy("counting"));
 }
 
+TEST(ExecutorPlugins, AnIntegratorsResourceProviderGivesItsStrategyANewKindOfResource)
+{
+  // /press_executor loads adaptive_bt_test_plugins/SimulatedForceSensorProvider from its
+  // ~resource_providers, which reads ~force_sensor/stiffness_n_per_mm (3 N/mm); the integrator's
+  // strategy presses 0.5 mm per tick with the sensor it added and the condition wants 10 N.
+  ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
+  abt_test::RunTaskClient client("/press_executor/run_task", true);
+  ASSERT_TRUE(waitFor([&] { return client.isServerConnected(); }, 60.0))
+      << "no RunTask server on /press_executor/run_task; its start said: "
+      << g_fatal->find("executor '/press_executor'", 0.1);
+  abt_test::RunTaskGoal goal(client);
+  goal.send("", {});
+  ASSERT_TRUE(goal.waitDone(60.0));
+  ASSERT_EQ(goal.state(), actionlib::SimpleClientGoalState::SUCCEEDED) << goal.state().getText();
+  const auto result = goal.result();
+  ASSERT_EQ(result->tasks.size(), 1u);
+  EXPECT_EQ(result->tasks[0].task, "press_task");
+  EXPECT_TRUE(result->tasks[0].success) << result->tasks[0].exit_reason;
+  EXPECT_EQ(result->tasks[0].counted_attempts, 1);
+  // The force came at the depth the configured stiffness gives: 3 N/mm x 3.5 mm = 10.5 N, the
+  // first step at or over 10 N. At another stiffness it would come at another depth (3.0 mm at
+  // 4 N/mm), or not at all before the strategy gives up at 6 mm (below 1.67 N/mm).
+  const auto feedback = goal.feedback();
+  ASSERT_FALSE(feedback.empty());
+  ASSERT_EQ(feedback.back().tasks.size(), 1u);
+  const adaptive_bt::TaskProgress& ended = feedback.back().tasks[0];
+  EXPECT_EQ(ended.strategy, "press");
+  EXPECT_EQ(ended.ended_outcome, "task_complete");  // the task condition's reason is the end's
+  EXPECT_NE(ended.end_reason.find("contact force 10.5 N >= 10.0 N at 3.5 mm"), std::string::npos) << ended.end_reason;
+}
+
 TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
 {
   ASSERT_TRUE(waitFor([] { return ros::Time::isValid(); }, 30.0)) << "no /clock: the hardware is not running";
   const std::string good_tree = privateParam("good_tree");
   const std::vector<std::string> good_plugins = { "adaptive_bt_test_plugins/CounterNodes" };
-  const std::vector<BadCase> cases = {
+  const std::string press_tree = privateParam("press_tree");
+  const std::vector<abt_test::BadStart> cases = {
     { "/no_tree_executor", [](ros::NodeHandle&) {}, "parameter ~tree: not set; expected a string" },
     { "/missing_file_executor", [](ros::NodeHandle& p) { p.setParam("tree", "/nonexistent/tree.xml"); },
       "parameter ~tree: the tree does not load: /nonexistent/tree.xml: cannot read the tree file" },
@@ -192,20 +175,22 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
         p.setParam("resource_providers", std::vector<std::string> { "no_pkg/NoProvider" });
       },
       "parameter ~resource_providers[0]: unknown resource provider 'no_pkg/NoProvider'" },
+    // An integrator's provider whose parameter is missing, and its strategy without it.
+    { "/no_stiffness_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", press_tree);
+        p.setParam("resource_providers",
+                   std::vector<std::string> { "adaptive_bt_test_plugins/SimulatedForceSensorProvider" });
+      },
+      "parameter ~resource_providers[0]: resource provider 'simulated_force_sensor_provider' "
+      "(adaptive_bt_test_plugins/SimulatedForceSensorProvider) failed: parameter "
+      "/no_stiffness_executor/simulated_force_sensor_provider/stiffness_n_per_mm is not set; expected the "
+      "contact's stiffness in N/mm, a number above 0" },
+    { "/no_provider_executor", [&](ros::NodeHandle& p) { p.setParam("tree", press_tree); },
+      "needs a resource of type adaptive_bt_test_plugins::SimulatedForceSensor, which this host does not provide" },
   };
-  for (const BadCase& c : cases)
-  {
-    ASSERT_TRUE(loadExecutor(c.name, c.set)) << c.name << ": the manager did not load the nodelet";
-    const std::string prefix = "executor '" + c.name + "': cannot start: ";
-    const std::string message = g_fatal->find(prefix, 20.0);
-    ASSERT_FALSE(message.empty()) << c.name << ": no fatal message";
-    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << " said: " << message;
-    // One message per start.
-    int count = 0;
-    for (const auto& m : g_fatal->allFatal())
-      count += m.find(prefix) != std::string::npos;
-    EXPECT_EQ(count, 1) << c.name;
-  }
+  abt_test::expectStartsFail(*g_fatal, "adaptive_bt/ExecutorNodelet", "executor", cases, false);
   // The unknown plugin's message lists what is declared, the integrator's among them.
   const std::string unknown = g_fatal->find("no_pkg/NoNodes", 1.0);
   EXPECT_NE(unknown.find("adaptive_bt_test_plugins/CounterNodes"), std::string::npos) << unknown;
@@ -243,16 +228,5 @@ TEST(ExecutorPlugins, TheManagerAndTheOtherNodeletsStayUp)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "executor_plugins_rostest");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  ros::NodeHandle nh;
-  g_fatal = std::make_unique<FatalMessages>(nh);
-  // The manager's log publisher must be connected before the first bad start logs.
-  waitFor([] { return ros::service::exists("/manager/load_nodelet", false); }, 30.0);
-  ros::WallDuration(1.0).sleep();
-  const int status = RUN_ALL_TESTS();
-  g_fatal.reset();
-  return status;
+  return abt_test::runStartTests(argc, argv, "executor_plugins_rostest", g_fatal);
 }
