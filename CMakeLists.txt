@@ -535,6 +535,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
     abt_add_unit_test(wrist_device_state_source_test test/unit/wrist_device_state_source_test.cpp)
     target_include_directories(wrist_device_state_source_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
     target_link_libraries(wrist_device_state_source_test adaptive_bt_executor_ros adaptive_bt_lockstep)
+    # The executor's check of its private parameter names, without a master.
+    abt_add_unit_test(executor_parameters_test test/unit/executor_parameters_test.cpp)
+    target_include_directories(executor_parameters_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+    target_link_libraries(executor_parameters_test adaptive_bt_executor_ros)
     abt_add_unit_test(camera_messages_test test/unit/camera_messages_test.cpp)
     target_include_directories(camera_messages_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/perception)
     target_link_libraries(camera_messages_test adaptive_bt_perception ${catkin_LIBRARIES})
@@ -614,6 +618,15 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${stop_case}.test PROPERTIES
         ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 300)
     endforeach()
+    # The robot interfaces over ROS against action servers that fail on purpose: no hardware.
+    add_rostest_gtest(executor_resources_rostest test/integration/executor_resources.test
+      test/integration/executor_resources_rostest.cpp)
+    target_include_directories(executor_resources_rostest PRIVATE ${CATKIN_DEVEL_PREFIX}/include
+      ${CMAKE_CURRENT_SOURCE_DIR}/nodelets/executor)
+    target_link_libraries(executor_resources_rostest adaptive_bt_executor_ros adaptive_bt_shipped_registry
+      adaptive_bt_experience ${catkin_LIBRARIES} GTest::gtest GTest::gmock)
+    set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_resources.test PROPERTIES
+      ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR};ROS_HOME=${CMAKE_BINARY_DIR}/ros_home" TIMEOUT 120)
     # The integrator's plugins, the bad starts and ScriptedHardware need the test plugin package.
     foreach(ex_case plugins fault)
       set_tests_properties(_ctest_adaptive_bt_rostest_test_integration_executor_${ex_case}.test PROPERTIES

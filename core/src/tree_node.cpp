@@ -128,7 +128,7 @@ NodeStatus TreeNode::executeTick()
   }
   catch (const std::exception& ex)
   {
-    throw NodeExecutionError(config_.path, registrationName(), ex.what());
+    throw NodeExecutionError(*this, ex.what());
   }
   if (new_status != NodeStatus::SKIPPED)
     setStatus(new_status);
@@ -266,7 +266,7 @@ NodeStatus SyncActionNode::executeTick()
 {
   const NodeStatus status = ActionNodeBase::executeTick();
   if (status == NodeStatus::RUNNING)
-    throw NodeExecutionError(fullPath(), registrationName(), "a synchronous action must never return RUNNING");
+    throw NodeExecutionError(*this, "a synchronous action must never return RUNNING");
   return status;
 }
 

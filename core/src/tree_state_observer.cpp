@@ -43,7 +43,7 @@ std::vector<TreeStateObserver::NodeState> TreeStateObserver::takeSnapshot()
     NodeStatus s = n->status();
     if (s != NodeStatus::RUNNING && n->UID() < last_.size() && last_[n->UID()] != NodeStatus::IDLE)
       s = last_[n->UID()];
-    out.push_back({ n->fullPath(), s });
+    out.push_back({ n->fullPath(), s, n->UID() });
   }
   std::fill(last_.begin(), last_.end(), NodeStatus::IDLE);
   return out;

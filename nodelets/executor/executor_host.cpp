@@ -13,6 +13,7 @@
 #include "adaptive_bt/TaskStatus.h"
 #include "adaptive_bt/TreeState.h"
 #include "adaptive_bt/condition.h"
+#include "adaptive_bt/executor/joined_names.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/nodelets/ros_device_perception.h"
 #include "adaptive_bt/nodelets/ros_motion_planner.h"
@@ -32,14 +33,6 @@ namespace
 {
 /// Always loaded: the generic robot actions the setup, exit and recovery subtrees use.
 const char* const kRobotActions = "adaptive_bt/RobotActionsLibrary";
-
-std::string joined(const std::vector<std::string>& names)
-{
-  std::string out;
-  for (const auto& n : names)
-    out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? std::string("(none)") : out;
-}
 
 /// The report folder's name: UTC time, tree and goal, in characters any file system takes.
 std::string reportFolderName(const std::string& tree, uint64_t goal)
@@ -141,7 +134,7 @@ void ExecutorHost::start()
     reports_ = std::make_unique<ReportWorker>(name_);
   advertise();
   ROS_INFO("executor '%s': %s loaded (trees %s; main %s); ticking on %s, at least %.0f Hz", name_.c_str(),
-           params_.tree.c_str(), joined(executor_->treeIds()).c_str(),
+           params_.tree.c_str(), joinedNames(executor_->treeIds()).c_str(),
            executor_->mainTreeId().empty() ? "(none)" : executor_->mainTreeId().c_str(),
            nh_.resolveName(params_.joint_states_topic).c_str(), params_.min_tick_rate_hz);
 }
@@ -205,7 +198,7 @@ void ExecutorHost::createProviders()
     catch (const std::exception& ex)
     {
       throw std::runtime_error(where + ": unknown resource provider '" + spec.type + "' (" + ex.what() +
-                               "); declared: " + joined(provider_loader_->getDeclaredClasses()));
+                               "); declared: " + joinedNames(provider_loader_->getDeclaredClasses()));
     }
     ros::NodeHandle private_handle(pnh_, spec.name);
     try
@@ -254,10 +247,11 @@ void ExecutorHost::loadPlugins()
       else if (declared(estimators, name))
         catalog_->create<TaskStateEstimator>(name, "adaptive_bt::TaskStateEstimator");
       else
-        throw std::runtime_error("unknown plugin '" + name + "'; declared node libraries: " + joined(node_libraries) +
-                                 "; strategies: " + joined(strategies) + "; conditions: " + joined(conditions) +
-                                 "; selectors: " + joined(selectors) + "; estimators: " + joined(estimators) +
-                                 " (is its package on ROS_PACKAGE_PATH and its devel space on CMAKE_PREFIX_PATH?)");
+        throw std::runtime_error(
+            "unknown plugin '" + name + "'; declared node libraries: " + joinedNames(node_libraries) +
+            "; strategies: " + joinedNames(strategies) + "; conditions: " + joinedNames(conditions) +
+            "; selectors: " + joinedNames(selectors) + "; estimators: " + joinedNames(estimators) +
+            " (is its package on ROS_PACKAGE_PATH and its devel space on CMAKE_PREFIX_PATH?)");
     }
     catch (const std::exception& ex)
     {
@@ -347,7 +341,7 @@ void ExecutorHost::readinessCb()
   if ((now - last_not_ready_log_).toSec() > 5.0)
   {
     last_not_ready_log_ = now;
-    ROS_WARN("executor '%s': waiting for %s before taking goals", name_.c_str(), joined(missing).c_str());
+    ROS_WARN("executor '%s': waiting for %s before taking goals", name_.c_str(), joinedNames(missing).c_str());
   }
 }
 
@@ -573,10 +567,6 @@ void ExecutorHost::sendResult(const GoalResult& r)
       break;
   }
   goals_.erase(it);
-  // Each goal is a trial of its own.
-  RuntimeOptions options = runtime_->options();
-  ++options.trial_index;
-  runtime_->setOptions(options);
 }
 
 std::string ExecutorHost::startReport(const GoalResult& r, const std::string& goal_id)

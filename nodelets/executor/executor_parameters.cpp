@@ -1,13 +1,17 @@
 #include "executor_parameters.h"
 
+#include <ros/param.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+
+#include "adaptive_bt/core/factory.h"
 
 namespace adaptive_bt::nodelets
 {
@@ -39,9 +43,13 @@ std::string typeName(const XmlRpc::XmlRpcValue& v)
   throw std::runtime_error("parameter ~" + name + ": " + what);
 }
 
-/// Reads ~name when it is set; false when it is not.
+/// Reads ~name when it is set; false when it is not. Only names of executorParameterNames(): a
+/// name read but not listed there would be refused as unknown when set.
 bool lookup(const ros::NodeHandle& pnh, const std::string& name, XmlRpc::XmlRpcValue& value)
 {
+  const std::vector<std::string>& known = executorParameterNames();
+  if (std::find(known.begin(), known.end(), name) == known.end())
+    throw std::logic_error("readExecutorParameters: ~" + name + " is read but missing from executorParameterNames()");
   return pnh.getParam(name, value);
 }
 
@@ -128,37 +136,12 @@ std::string defaultProviderName(const std::string& type)
   }
   return out;
 }
-}  // namespace
 
-ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
+/// ~resource_providers: read first, since the providers' names are namespaces of their own.
+std::vector<ProviderSpec> readProviders(const ros::NodeHandle& pnh)
 {
-  ExecutorParameters p;
-  readString(pnh, "tree", p.tree, true);
-
+  std::vector<ProviderSpec> providers;
   XmlRpc::XmlRpcValue v;
-  if (lookup(pnh, "plugins", v) && v.getType() == XmlRpc::XmlRpcValue::TypeString)
-  {
-    // From the command line (_plugins:="[a, b]") or a launch file's <param value="a b"/> the
-    // list arrives as text: names separated by commas, semicolons or blanks, brackets optional.
-    std::string text = static_cast<std::string>(v), name;
-    for (char& c : text)
-      if (c == '[' || c == ']' || c == ',' || c == ';')
-        c = ' ';
-    std::istringstream names(text);
-    while (names >> name)
-      p.plugins.push_back(name);
-  }
-  else if (lookup(pnh, "plugins", v))
-  {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      fail("plugins", "is " + typeName(v) + "; expected a list of lookup names, e.g. [my_pkg/MyNodes]");
-    for (int i = 0; i < v.size(); ++i)
-    {
-      if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(v[i]).empty())
-        fail("plugins[" + std::to_string(i) + "]", "is " + typeName(v[i]) + "; expected a lookup name (pkg/Class)");
-      p.plugins.push_back(static_cast<std::string>(v[i]));
-    }
-  }
   if (lookup(pnh, "resource_providers", v))
   {
     if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
@@ -193,13 +176,134 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
         fail(where, "is " + typeName(v[i]) + "; expected {name: N, type: pkg/Class} or pkg/Class");
       if (spec.type.empty() || spec.name.empty())
         fail(where, "has an empty name or type");
-      for (const auto& other : p.resource_providers)
+      for (const auto& other : providers)
         if (other.name == spec.name)
           fail(where, "repeats the name '" + spec.name + "'; each provider needs its own (its parameters are ~NAME/)");
-      p.resource_providers.push_back(spec);
+      providers.push_back(spec);
     }
   }
+  return providers;
+}
 
+/// The executor's private parameters as the master has them: the top-level names under its
+/// private namespace (a provider's ~NAME/… counts once, as NAME).
+std::vector<std::string> privateParameterNames(const ros::NodeHandle& pnh)
+{
+  std::vector<std::string> names;
+  XmlRpc::XmlRpcValue all;
+  if (!ros::param::get(pnh.getNamespace(), all) || all.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    return names;
+  for (auto it = all.begin(); it != all.end(); ++it)
+    names.push_back(it->first);
+  return names;
+}
+}  // namespace
+
+const std::vector<std::string>& executorParameterNames()
+{
+  // What readExecutorParameters() reads, in the order of docs/executor.md's table.
+  static const std::vector<std::string> names = {
+    "tree",
+    "plugins",
+    "experience",
+    "report_dir",
+    "run",
+    "ablation",
+    "device_instance",
+    "seed",
+    "trial_index",
+    "include_earlier_trials",
+    "min_tick_rate_hz",
+    "heartbeat_rate_hz",
+    "status_rate_hz",
+    "tick_thread_priority",
+    "resource_providers",
+    "joint_states_topic",
+    "arm_action",
+    "gripper_action",
+    "base_action",
+    "heartbeat_topic",
+    "fault_topic",
+    "gripper_joint",
+    "perception_action",
+    "planning_action",
+    "wait_for_perception_planning",
+    "direct_stop",
+    "arm_stop_topic",
+  };
+  return names;
+}
+
+const std::vector<std::string>& rosPrivateParameterNames()
+{
+  // actionlib's server of ~run_task reads ~run_task/status_frequency and
+  // ~run_task/status_list_timeout, and searches upwards for actionlib_status_frequency.
+  static const std::vector<std::string> names = { "run_task", "actionlib_status_frequency" };
+  return names;
+}
+
+std::string checkParameterNames(const std::vector<std::string>& names, const std::vector<ProviderSpec>& providers)
+{
+  std::vector<std::string> known = executorParameterNames();
+  for (const ProviderSpec& provider : providers)
+    known.push_back(provider.name);
+  const std::vector<std::string>& ros_names = rosPrivateParameterNames();
+  std::vector<std::string> unknown;
+  for (const std::string& name : names)
+    if (std::find(known.begin(), known.end(), name) == known.end() &&
+        std::find(ros_names.begin(), ros_names.end(), name) == ros_names.end())
+      unknown.push_back(name);
+  if (unknown.empty())
+    return "";
+  const std::vector<std::string> close = closeMatches(unknown.front(), known, 1);
+  std::string message =
+      "parameter ~" + unknown.front() + ": not a parameter of the executor (" +
+      (close.empty() ? std::string("no known name is close") : "did you mean ~" + close.front() + "?") +
+      "); its parameters are listed in docs/executor.md (\"Parameters\"), and a resource provider's "
+      "go under ~NAME/ of its name in ~resource_providers";
+  if (unknown.size() > 1)
+  {
+    message += "; also unknown:";
+    for (size_t i = 1; i < unknown.size(); ++i)
+      message += " ~" + unknown[i];
+  }
+  return message;
+}
+
+ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
+{
+  ExecutorParameters p;
+  // The names first: a misspelt ~tre is reported as such, not as a missing ~tree.
+  p.resource_providers = readProviders(pnh);
+  const std::string unknown = checkParameterNames(privateParameterNames(pnh), p.resource_providers);
+  if (!unknown.empty())
+    throw std::runtime_error(unknown);
+  readString(pnh, "tree", p.tree, true);
+
+  XmlRpc::XmlRpcValue v;
+  if (lookup(pnh, "plugins", v) && v.getType() == XmlRpc::XmlRpcValue::TypeString)
+  {
+    // From the command line (_plugins:="[a, b]") or a launch file's <param value="a b"/> the
+    // list arrives as text: names separated by commas, semicolons or blanks, brackets optional.
+    std::string text = static_cast<std::string>(v), name;
+    for (char& c : text)
+      if (c == '[' || c == ']' || c == ',' || c == ';')
+        c = ' ';
+    std::istringstream names(text);
+    while (names >> name)
+      p.plugins.push_back(name);
+  }
+  else if (lookup(pnh, "plugins", v))
+  {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      fail("plugins", "is " + typeName(v) + "; expected a list of lookup names, e.g. [my_pkg/MyNodes]");
+    for (int i = 0; i < v.size(); ++i)
+    {
+      if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(v[i]).empty())
+        fail("plugins[" + std::to_string(i) + "]", "is " + typeName(v[i]) + "; expected a lookup name (pkg/Class)");
+      p.plugins.push_back(static_cast<std::string>(v[i]));
+    }
+  }
   readString(pnh, "experience", p.experience);
   if (p.experience.empty())
     fail("experience", "is empty; expected an SQLite file, or :memory:");
@@ -217,8 +321,8 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
   readRate(pnh, "status_rate_hz", p.status_rate_hz);
   p.tick_thread_priority = int(readInt(pnh, "tick_thread_priority", 0, 0));
   if (p.tick_thread_priority > 99)
-    fail("tick_thread_priority",
-         "is " + std::to_string(p.tick_thread_priority) + "; expected 0 (default scheduling) or a SCHED_FIFO priority 1-99");
+    fail("tick_thread_priority", "is " + std::to_string(p.tick_thread_priority) +
+                                     "; expected 0 (default scheduling) or a SCHED_FIFO priority 1-99");
   readBool(pnh, "direct_stop", p.direct_stop);
   const std::pair<const char*, std::string*> names[] = {
     { "joint_states_topic", &p.joint_states_topic }, { "arm_action", &p.arm_action },

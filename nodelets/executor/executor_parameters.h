@@ -53,7 +53,20 @@ struct ExecutorParameters
 };
 
 /// Reads ~… of `private_handle`; throws std::runtime_error "parameter ~NAME: what is wrong;
-/// expected …" at the first problem.
+/// expected …" at the first problem. A private parameter it does not know (checkParameterNames)
+/// is such a problem, found before any value is read.
 ExecutorParameters readExecutorParameters(const ros::NodeHandle& private_handle);
+
+/// The private parameters readExecutorParameters() reads (docs/executor.md, "Parameters").
+const std::vector<std::string>& executorParameterNames();
+/// Private names that ROS code of the executor reads itself: `run_task` (actionlib's server of
+/// ~run_task reads ~run_task/status_frequency and ~run_task/status_list_timeout) and
+/// `actionlib_status_frequency` (which that server searches for upwards).
+const std::vector<std::string>& rosPrivateParameterNames();
+/// "" when each of `names` (the top-level names under the executor's private namespace) is an
+/// executor parameter, a resource provider's namespace (its name in `providers`) or one of
+/// rosPrivateParameterNames(); else one message naming the first unknown one and the closest
+/// known name, where the known ones are documented, and any further unknown ones.
+std::string checkParameterNames(const std::vector<std::string>& names, const std::vector<ProviderSpec>& providers);
 
 }  // namespace adaptive_bt::nodelets

@@ -16,7 +16,8 @@ NodeStatus HeadOnGraspNode::onStart()
 {
   if (!owner_->hasSetup() || owner_->gripper().isGrasping())
     return NodeStatus::SUCCESS;
-  owner_->gripper().command(false, owner_->gripEffortNm());
+  if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
+    return fail("the gripper refused to open for the grasp: " + refusal);
   phase_ = Phase::OPENING;
   settle_.reset();
   return NodeStatus::RUNNING;
@@ -164,7 +165,8 @@ NodeStatus HeadOnGraspNode::onRunning()
         return NodeStatus::RUNNING;
       if (st.state != MotionStatus::State::SUCCEEDED)
         return fail("the grasp motion did not arrive: " + st.message);
-      gripper.command(true, owner_->gripEffortNm());
+      if (const std::string refusal = gripper.command(true, owner_->gripEffortNm()); !refusal.empty())
+        return fail("the gripper refused to close on " + owner_->device() + "'s hub: " + refusal);
       phase_ = Phase::CLOSING;
       settle_.reset();
       return NodeStatus::RUNNING;

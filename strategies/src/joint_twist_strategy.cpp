@@ -25,7 +25,8 @@ protected:
   {
     if (owner_->roomToTwist(owner_->arm().currentPositions()) >= owner_->twistRad() - 1e-6)
       return startTwist();
-    owner_->gripper().command(false, owner_->gripEffortNm());
+    if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
+      return fail("the gripper refused to open for the regrasp: " + refusal);
     phase_ = Phase::OPENING;
     settle_.reset();
     return NodeStatus::RUNNING;
@@ -59,7 +60,8 @@ protected:
           return NodeStatus::RUNNING;
         if (st.state != MotionStatus::State::SUCCEEDED)
           return fail("turning " + owner_->joint() + " back for the regrasp did not arrive: " + st.message);
-        g.command(true, owner_->gripEffortNm());
+        if (const std::string refusal = g.command(true, owner_->gripEffortNm()); !refusal.empty())
+          return fail("the gripper refused to close for the regrasp: " + refusal);
         phase_ = Phase::CLOSING;
         settle_.reset();
         return NodeStatus::RUNNING;

@@ -184,6 +184,23 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
         p.setParam("min_tick_rate_hz", -5.0);
       },
       "parameter ~min_tick_rate_hz: is -5.000000; expected a rate above 0 Hz" },
+    { "/misspelt_rate_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", good_plugins);
+        p.setParam("min_tick_rate", 100.0);
+      },
+      "parameter ~min_tick_rate: not a parameter of the executor (did you mean ~min_tick_rate_hz?); its parameters "
+      "are listed in docs/executor.md" },
+    { "/misspelt_experience_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", good_plugins);
+        p.setParam("experiance", "/tmp/executor_plugins_rostest.db");
+      },
+      "parameter ~experiance: not a parameter of the executor (did you mean ~experience?)" },
     { "/unknown_provider_executor",
       [&](ros::NodeHandle& p)
       {

@@ -100,6 +100,28 @@ TEST(SyncActionNode, ReturningRunningIsAnError)
   }
 }
 
+TEST(NodeExecutionError, NamesTheNodeThatThrewAndKeepsItsCause)
+{
+  TraceRunner r;
+  r.factory.registerSimpleAction("ThrowingGripper",
+                                 [](TreeNode&) -> NodeStatus { throw std::runtime_error("the driver vanished"); });
+  r.load(wrapMain(R"(<Sequence name="grasp"><AlwaysSuccess/><ThrowingGripper name="close"/></Sequence>)"));
+  try
+  {
+    r.tree.tickOnce();
+    FAIL() << "expected an exception";
+  }
+  catch (const NodeExecutionError& ex)
+  {
+    // The innermost node is named, not the Sequence the exception passed through.
+    EXPECT_EQ(ex.nodeName(), "close");
+    EXPECT_EQ(ex.nodeId(), "ThrowingGripper");
+    EXPECT_EQ(ex.nodePath(), "Main/close");
+    EXPECT_EQ(ex.cause(), "the driver vanished");
+    EXPECT_EQ(std::string(ex.what()), "in node 'Main/close' (ThrowingGripper): the driver vanished");
+  }
+}
+
 TEST(BuiltinActions, AlwaysSuccessFailureScriptAndSetBlackboard)
 {
   TraceRunner r;

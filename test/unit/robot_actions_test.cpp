@@ -4,7 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/robot_actions_executor.h"
 #include "../common/valve_grasp_configuration.h"
+#include "adaptive_bt/executor/reports_failure_reason.h"
 #include "adaptive_bt/executor/task_executor.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/lockstep/lockstep_host.h"
@@ -193,6 +195,128 @@ TEST(RobotActions, TheSetupTreeTightensTheValveUnderTheTaskExecutor)
   EXPECT_EQ(h.host.simulator().damageEvents(), 0);
   EXPECT_TRUE(h.host.simulator().valve("needle_valve").isTight());
   EXPECT_EQ(options.store->counts().attempts, uint64_t(ended[0].tasks[0].attempts));
+}
+
+namespace
+{
+/// An arm whose every motion the hardware aborts, with its words (what RosArmMotion reports from
+/// the arm action's error_string).
+class AbortingArm : public ArmMotion
+{
+public:
+  static constexpr const char* kWords = "joint1 reached its hard effort limit (30.1 of 30 N·m); the arm stopped";
+  const std::vector<std::string>& jointNames() const override { return names_; }
+  std::vector<double> currentPositions() const override { return { 0.0 }; }
+  std::pair<double, double> jointLimits(size_t) const override { return { -1.0, 1.0 }; }
+  std::string start(const std::vector<std::vector<double>>&, const std::vector<double>&) override
+  {
+    status_.state = MotionStatus::State::FAILED;
+    status_.message = kWords;
+    return "";
+  }
+  MotionStatus status() const override { return status_; }
+  void cancel() override {}
+
+private:
+  std::vector<std::string> names_ { "joint1" };
+  MotionStatus status_;
+};
+
+/// Ticks until the goal ends (at most 100 ticks; the fakes answer at once).
+std::vector<GoalResult> runUntilEnded(abt_test::RobotActionsExecutor& x)
+{
+  for (int i = 0; i < 100; ++i)
+  {
+    x.executor->tick();
+    auto ended = x.executor->takeEndedGoals();
+    if (!ended.empty())
+      return ended;
+  }
+  return {};
+}
+}  // namespace
+
+TEST(RobotActions, AMoveTheHardwareAbortsEndsTheGoalWithTheHardwaresWords)
+{
+  auto resources = std::make_shared<ResourceRegistry>();
+  resources->add<ArmMotion>(std::make_shared<AbortingArm>());
+  abt_test::RobotActionsExecutor x(
+      resources, R"(<Sequence name="approach"><adaptive_bt.MoveArmToJoints name="reach" positions="0.5"
+                                  duration_s="1"/></Sequence>)");
+  ASSERT_TRUE(x.executor->start("", {}).accepted);
+  const auto ended = runUntilEnded(x);
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].state, GoalState::ABORTED);
+  EXPECT_EQ(ended[0].exit_reason,
+            "tree 'Main' returned FAILURE: node 'reach' (adaptive_bt.MoveArmToJoints) at Main/reach failed: "
+            "the arm's motion failed: " +
+                std::string(AbortingArm::kWords));
+  const RuntimeEvent* failed = x.firstEvent("node_failed");
+  ASSERT_NE(failed, nullptr) << "no node_failed event";
+  EXPECT_EQ(failed->plugin, "node 'reach' (adaptive_bt.MoveArmToJoints) at Main/reach");
+  EXPECT_EQ(failed->reason, "the arm's motion failed: " + std::string(AbortingArm::kWords));
+}
+
+TEST(RobotActions, AFailureTheTreeHandlesIsNotReported)
+{
+  // The Fallback takes the failed move: the goal succeeds and names no failure.
+  auto resources = std::make_shared<ResourceRegistry>();
+  resources->add<ArmMotion>(std::make_shared<AbortingArm>());
+  abt_test::RobotActionsExecutor x(
+      resources, R"(<Fallback><adaptive_bt.MoveArmToJoints name="reach" positions="0.5" duration_s="1"/>
+                                  <AlwaysSuccess/></Fallback>)");
+  ASSERT_TRUE(x.executor->start("", {}).accepted);
+  const auto ended = runUntilEnded(x);
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].state, GoalState::SUCCEEDED);
+  EXPECT_EQ(x.firstEvent("node_failed"), nullptr);
+}
+
+namespace
+{
+/// A gripper whose commands are refused (as RosGripperControl's while its action is not
+/// connected) or, once sent, aborted by the hardware with its words.
+class FailingGripper : public GripperControl
+{
+public:
+  std::string refusal;
+  std::string failure;
+  std::string command(bool, double) override { return refusal; }
+  std::string lastCommandFailure() const override { return failure; }
+  bool isGrasping() const override { return false; }
+  double position() const override { return 0.0; }
+};
+}  // namespace
+
+TEST(RobotActions, AGripperCommandRefusedOrAbortedFailsTheNodeWithWhy)
+{
+  auto gripper = std::make_shared<FailingGripper>();
+  auto resources = std::make_shared<ResourceRegistry>();
+  resources->add<GripperControl>(gripper);
+  gripper->refusal = "the gripper action /gripper/command is not connected (is the hardware nodelet running?)";
+  {
+    abt_test::RobotActionsExecutor x(resources, R"(<adaptive_bt.OpenGripper name="open"/>)");
+    ASSERT_TRUE(x.executor->start("", {}).accepted);
+    const auto ended = runUntilEnded(x);
+    ASSERT_EQ(ended.size(), 1u);
+    EXPECT_EQ(ended[0].state, GoalState::ABORTED);
+    EXPECT_THAT(
+        ended[0].exit_reason,
+        HasSubstr("node 'open' (adaptive_bt.OpenGripper) at Main/open failed: the gripper refused the command: " +
+                  gripper->refusal));
+  }
+  gripper->refusal.clear();
+  gripper->failure = "the gripper action /gripper/command ended ABORTED: the hardware has a fault latched";
+  abt_test::RobotActionsExecutor x(resources, R"(<adaptive_bt.CloseGripper name="close" expect_grasp="false"/>)");
+  // The node itself says why.
+  Tree tree = x.factory->createTree("Main");
+  auto* close = dynamic_cast<ReportsFailureReason*>(tree.findNodes("close").at(0));
+  ASSERT_NE(close, nullptr);
+  NodeStatus status = NodeStatus::RUNNING;
+  for (int i = 0; i < 10 && status == NodeStatus::RUNNING; ++i)
+    status = tree.tickOnce();
+  EXPECT_EQ(status, NodeStatus::FAILURE);
+  EXPECT_EQ(close->failureReason(), gripper->failure);
 }
 
 namespace

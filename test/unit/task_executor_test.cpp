@@ -6,6 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
+
+#include "adaptive_bt/executor/joined_names.h"
 #include "plugin_test_kit.h"
 
 using namespace adaptive_bt;
@@ -47,8 +50,12 @@ struct ExecutorKit
   std::vector<RuntimeEvent> events;
   std::unique_ptr<TaskExecutor> executor;
 
-  explicit ExecutorKit(const std::string& trees, bool with_resources = true)
+  /// `prepare` runs before the document is loaded: to add resources and node libraries.
+  explicit ExecutorKit(const std::string& trees, bool with_resources = true,
+                       const std::function<void(Kit&)>& prepare = {})
   {
+    if (prepare)
+      prepare(kit);
     kit.catalog->add<TaskStateEstimator, KnownStateEstimator>("test/KnownState");
     kit.factory->registerSimpleCondition("ReadTarget",
                                          [this](TreeNode& node)
@@ -478,11 +485,143 @@ TEST(TaskExecutor, ANodeThatThrowsOutsideATaskHaltsTheTreeAndStopsTheArm)
   const auto ended = k.runUntilEnded();
   ASSERT_EQ(ended.size(), 1u);
   EXPECT_EQ(ended[0].state, GoalState::ABORTED);
-  EXPECT_THAT(ended[0].exit_reason, HasSubstr("tree 'Main': a tick threw: "));
+  EXPECT_THAT(ended[0].exit_reason, HasSubstr("tree 'Main': a tick threw in node 'Throw' (Throw) at "));
   EXPECT_THAT(ended[0].exit_reason, HasSubstr("the gripper driver vanished"));
   EXPECT_THAT(ended[0].exit_reason, HasSubstr("the tree was halted, the arm and the base were stopped"));
   EXPECT_FALSE(k.kit.journal->arm_moving);
   EXPECT_FALSE(k.kit.runtime->report("t")->running);
   // The executor takes the next goal.
   EXPECT_TRUE(k.executor->start("", {}).accepted);
+}
+
+TEST(TaskExecutor, ANodeThatThrowsIsNamedInTheResultAndInAPluginErrorEvent)
+{
+  ExecutorKit k(R"(<BehaviorTree ID="Main"><Sequence name="grasp"><AlwaysSuccess/><Throw name="close_gripper"/>
+                   </Sequence></BehaviorTree>)");
+  ASSERT_TRUE(k.executor->start("", {}).accepted);
+  const auto ended = k.runUntilEnded();
+  ASSERT_EQ(ended.size(), 1u);
+  const std::string node = "node 'close_gripper' (Throw) at Main/close_gripper";
+  EXPECT_EQ(ended[0].state, GoalState::ABORTED);
+  EXPECT_THAT(ended[0].exit_reason,
+              HasSubstr("tree 'Main': a tick threw in " + node + ": the gripper driver vanished; the tree was halted"));
+  // Stated once: the exit reason does not repeat it as a plugin error.
+  EXPECT_THAT(ended[0].exit_reason, Not(HasSubstr("plugin error")));
+  ASSERT_EQ(ended[0].plugin_errors.size(), 1u);
+  EXPECT_EQ(ended[0].plugin_errors[0], node + ": the gripper driver vanished");
+  std::vector<const RuntimeEvent*> errors;
+  for (const RuntimeEvent& e : k.events)
+    if (e.type == RuntimeEvent::Type::PLUGIN_ERROR)
+      errors.push_back(&e);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0]->plugin, node);
+  EXPECT_EQ(errors[0]->reason, "the gripper driver vanished");
+  EXPECT_EQ(errors[0]->task, "");
+  // An event of no task adds no task to the feedback.
+  EXPECT_TRUE(ended[0].progress.empty());
+}
+
+namespace
+{
+/// A base whose every walk the hardware aborts, with its words (what RosBaseMotion reports from
+/// the base action's goal status and text).
+class AbortingBase : public BaseMotion
+{
+public:
+  std::string start(double, double, double) override
+  {
+    status_.state = MotionStatus::State::FAILED;
+    status_.message = "the base action /base/navigate ended ABORTED: the left hind leg is faulted";
+    return "";
+  }
+  MotionStatus status() const override { return status_; }
+  void cancel() override {}
+
+private:
+  MotionStatus status_;
+};
+
+void addRobotActionsWithAnAbortingBase(Kit& kit)
+{
+  kit.resources->add<BaseMotion>(std::make_shared<AbortingBase>());
+  std::shared_ptr<NodeLibrary> library = createShippedNodeLibrary("adaptive_bt/RobotActionsLibrary");
+  library->registerNodes(*kit.factory, "adaptive_bt/RobotActionsLibrary", *kit.resources);
+  kit.factory->addKeepAlive(library);
+}
+}  // namespace
+
+TEST(TaskExecutor, ARobotActionTheHardwareAbortsInsideATaskEndsTheGoalWithTheHardwaresWords)
+{
+  // The setup of the task's only attempt walks the base; the hardware aborts the walk, so the
+  // attempt, the task and the goal fail in that tick.
+  ExecutorKit k(R"(<BehaviorTree ID="Main"><AdaptiveTask name="t" max_attempts="1">
+      <Selector name="sel" type="adaptive_bt/FixedOrderSelector"/>
+      <Strategy name="a" type="test/Misbehaving" ticks="100"/>
+      <Setup><adaptive_bt.WalkBaseTo name="walk_to_valve" x_m="1" y_m="0"/></Setup>
+    </AdaptiveTask></BehaviorTree>)",
+                true, addRobotActionsWithAnAbortingBase);
+  ASSERT_TRUE(k.executor->start("", {}).accepted);
+  const auto ended = k.runUntilEnded();
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].state, GoalState::ABORTED);
+  const std::string words = "the base action /base/navigate ended ABORTED: the left hind leg is faulted";
+  EXPECT_THAT(ended[0].exit_reason, HasSubstr("node 'walk_to_valve' (adaptive_bt.WalkBaseTo) at "));
+  EXPECT_THAT(ended[0].exit_reason, HasSubstr("failed: the base's walk failed: " + words));
+  const RuntimeEvent* failed = nullptr;
+  for (const RuntimeEvent& e : k.events)
+    if (std::string(toStr(e.type)) == "node_failed")
+      failed = &e;
+  ASSERT_NE(failed, nullptr) << "no node_failed event";
+  EXPECT_THAT(failed->plugin, HasSubstr("node 'walk_to_valve' (adaptive_bt.WalkBaseTo)"));
+  EXPECT_THAT(failed->reason, HasSubstr(words));
+  EXPECT_THAT(failed->toJson(), HasSubstr("the left hind leg is faulted"));
+}
+
+TEST(TaskExecutor, TheTrialIndexAdvancesOnlyForGoalsInWhichATaskRan)
+{
+  ExecutorKit k(std::string(kEndlessTask) + R"(<BehaviorTree ID="Plain"><ReadTarget value="1"/></BehaviorTree>)");
+  const auto trialIndex = [&] { return k.kit.runtime->options().trial_index; };
+  ASSERT_EQ(trialIndex(), 0);
+  // Rejected at start, and a goal whose tree has no adaptive task: no trial.
+  EXPECT_FALSE(k.executor->start("Mian", {}).accepted);
+  EXPECT_FALSE(k.executor->start("", { "known_state:nope=1" }).accepted);
+  ASSERT_TRUE(k.executor->start("Plain", {}).accepted);
+  auto ended = k.runUntilEnded();
+  ASSERT_EQ(ended.size(), 1u);
+  ASSERT_EQ(ended[0].state, GoalState::SUCCEEDED);
+  EXPECT_EQ(trialIndex(), 0) << "a goal without an adaptive task advanced the trial index";
+
+  // A goal whose task ran (then preempted) recorded trial 0; the goals replaced or cancelled
+  // while pending never ran.
+  const auto first = k.executor->start("", {});
+  for (int i = 0; i < 5; ++i)
+    k.tick();
+  ASSERT_TRUE(k.kit.journal->arm_moving);
+  const auto replaced = k.executor->start("Plain", {});
+  const auto cancelled = k.executor->start("Plain", {});
+  ASSERT_TRUE(replaced.accepted && cancelled.accepted);
+  ASSERT_TRUE(k.executor->cancel(cancelled.goal, "changed my mind"));
+  ended = k.executor->takeEndedGoals();
+  ASSERT_EQ(ended.size(), 2u);
+  EXPECT_EQ(trialIndex(), 0) << "goals that never started advanced the trial index";
+  ended = k.runUntilEnded();
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].goal, first.goal);
+  ASSERT_EQ(ended[0].tasks.size(), 1u);
+  EXPECT_EQ(trialIndex(), 1);
+
+  // The next goal with a task is trial 1, and its end makes the next one 2.
+  const auto second = k.executor->start("", {});
+  for (int i = 0; i < 5; ++i)
+    k.tick();
+  ASSERT_TRUE(k.executor->cancel(second.goal, "done"));
+  ended = k.runUntilEnded();
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(trialIndex(), 2);
+}
+
+TEST(JoinedNames, ListsTheNamesOrSaysNone)
+{
+  EXPECT_EQ(joinedNames({ "Main", "Other" }), "Main, Other");
+  EXPECT_EQ(joinedNames({}), "(none)");
 }

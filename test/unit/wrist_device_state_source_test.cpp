@@ -23,7 +23,7 @@ namespace
 class HeldGripper : public GripperControl
 {
 public:
-  void command(bool, double) override {}
+  std::string command(bool, double) override { return ""; }
   bool isGrasping() const override { return holding; }
   double position() const override { return 0.0; }
   bool holding = true;

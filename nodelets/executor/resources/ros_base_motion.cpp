@@ -40,9 +40,11 @@ std::string RosBaseMotion::start(double x_m, double y_m, double yaw_rad)
           status_.progress = 1.0;
           return;
         }
+        // The base's result has no error field: the hardware's words are the status text.
         status_.state = MotionStatus::State::FAILED;
-        status_.message = std::string("the base action ended ") + state.toString() +
-                          (state.getText().empty() ? "" : ": " + state.getText());
+        status_.message = "the base action " + action_ + " ended " + state.toString() +
+                          (state == actionlib::SimpleClientGoalState::SUCCEEDED ? " without arriving" : "") +
+                          (state.getText().empty() ? std::string() : ": " + state.getText());
       },
       actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction>::SimpleActiveCallback(),
       [this](const adaptive_bt::NavigateBaseFeedbackConstPtr& feedback)

@@ -1,7 +1,5 @@
 #include "ros_gripper_control.h"
 
-#include <ros/console.h>
-
 #include <cmath>
 #include <limits>
 
@@ -25,28 +23,35 @@ bool RosGripperControl::connect()
   return client_ != nullptr;
 }
 
-void RosGripperControl::command(bool close, double max_effort_nm)
+std::string RosGripperControl::command(bool close, double max_effort_nm)
 {
+  if (!isServerConnected())
+    return "the gripper action " + action_ + " is not connected (is the hardware nodelet running?); the " +
+           (close ? "close" : "open") + " command was not sent";
   if (!close)
     grasping_ = false;
-  if (!isServerConnected())
-  {
-    ROS_ERROR("GripperControl: the gripper action %s is not connected; the %s command is dropped", action_.c_str(),
-              close ? "close" : "open");
-    return;
-  }
   adaptive_bt::GripperCommandGoal goal;
   goal.close = close;
   goal.max_effort = max_effort_nm;
   in_flight_ = true;
+  command_failure_.clear();
+  // A newer goal replaces this one in the client: its done callback is then never called.
   client_->sendGoal(
       goal,
       [this](const actionlib::SimpleClientGoalState& state, const adaptive_bt::GripperCommandResultConstPtr& result)
       {
         in_flight_ = false;
-        if (state == actionlib::SimpleClientGoalState::SUCCEEDED && result)
-          grasping_ = result->grasped;
+        if (state == actionlib::SimpleClientGoalState::SUCCEEDED)
+        {
+          if (result)
+            grasping_ = result->grasped;
+          return;
+        }
+        // The gripper's result has no error field: the hardware's words are the status text.
+        command_failure_ = "the gripper action " + action_ + " ended " + state.toString() +
+                           (state.getText().empty() ? std::string() : ": " + state.getText());
       });
+  return "";
 }
 
 double RosGripperControl::position() const

@@ -25,8 +25,11 @@ namespace adaptive_bt::nodelets
 ///   the result has come it is held within `deadband_rad` (1 mrad: ten standard deviations of the
 ///   simulator's noise, below any jaw motion that matters), so still jaws read exactly constant
 ///   and jaws pushed open or closed follow.
-/// A command while the action is not connected is dropped with an error in the log; the jaws
-/// then do not move, which a caller sees as a close that holds nothing.
+/// - command() while the action is not connected sends nothing and returns why ("the gripper
+///   action NAME is not connected ..."), as RosArmMotion::start() does: the caller fails
+///   instead of taking jaws that never moved for a close that holds nothing.
+/// - lastCommandFailure(): a command the hardware ended otherwise than SUCCEEDED (aborted,
+///   rejected, preempted by the server) is reported with the goal status and its text.
 /// The action client is created by connect() (see RosArmMotion).
 /// Threading: tick thread; the client's callbacks are served by the same callback queue.
 class RosGripperControl : public GripperControl
@@ -35,7 +38,8 @@ public:
   RosGripperControl(ros::NodeHandle& nh, const std::string& action, std::string gripper_joint,
                     std::shared_ptr<const RosJointStateSource> joint_states, double deadband_rad = 1e-3);
 
-  void command(bool close, double max_effort_nm) override;
+  std::string command(bool close, double max_effort_nm) override;
+  std::string lastCommandFailure() const override { return command_failure_; }
   bool isGrasping() const override { return grasping_; }
   double position() const override;
 
@@ -51,7 +55,8 @@ private:
   std::string joint_;
   std::shared_ptr<const RosJointStateSource> joint_states_;
   bool grasping_ = false;
-  bool in_flight_ = false;  // a command was sent and its result has not come
+  bool in_flight_ = false;       // a command was sent and its result has not come
+  std::string command_failure_;  // why the last command sent failed ("" none)
   double deadband_rad_;
   mutable size_t joint_index_ = 0;  // where the gripper joint was in the last message
   mutable double held_rad_;         // what position() reports (NaN: nothing yet)

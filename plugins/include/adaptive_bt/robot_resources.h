@@ -106,7 +106,12 @@ class GripperControl
 {
 public:
   virtual ~GripperControl() = default;
-  virtual void command(bool close, double max_effort_nm) = 0;
+  /// Sends the command (a newer one replaces the one under way); "" when it was sent, else why
+  /// not (under ROS: the gripper action is not connected), as ArmMotion::start() reports.
+  virtual std::string command(bool close, double max_effort_nm) = 0;
+  /// Why the last command sent failed after it was sent (the hardware aborted or rejected it,
+  /// with its words); "" while it runs, once it succeeded, and where commands cannot fail.
+  virtual std::string lastCommandFailure() const { return {}; }
   virtual bool isGrasping() const = 0;
   /// Jaw joint angle (rad; more negative = more open).
   virtual double position() const = 0;

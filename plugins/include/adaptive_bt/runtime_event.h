@@ -31,6 +31,9 @@ struct RuntimeEvent
     TASK_ENDED,
     PLUGIN_ERROR,    ///< a plugin threw (or an estimator gave a non-finite state): `plugin`, `reason`
     STOP_REQUESTED,  ///< requestStop(): the strategy is halted, the recovery runs
+    /// The TaskExecutor's: a node that says why it failed (ReportsFailureReason) failed in the
+    /// tick that ended the goal: `plugin` names the node, `reason` is why.
+    NODE_FAILED,
   };
   Type type = Type::TASK_STARTED;
   std::string task;
@@ -40,7 +43,7 @@ struct RuntimeEvent
   Selection selection;    ///< STRATEGY_SELECTED, SELECTION_FAILED
   AttemptReport attempt;  ///< ATTEMPT_ENDED
   bool success = false;   ///< TASK_ENDED
-  std::string plugin;     ///< PLUGIN_ERROR: "strategy 'low_torque' (pkg/Type)"
+  std::string plugin;     ///< PLUGIN_ERROR: "strategy 'low_torque' (pkg/Type)"; NODE_FAILED: the node
   std::string reason;
 
   /// One line of JSON (runtime_event_json.cpp).

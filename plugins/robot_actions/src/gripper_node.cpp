@@ -39,7 +39,10 @@ NodeStatus GripperNode::onStart()
   expect_grasp_ = close_ && getInput<bool>("expect_grasp").value();
   if (!(effort > 0.0) || !(settle_s_ > 0.0) || !(timeout_s_ > settle_s_))
     throw RuntimeError("need max_effort_nm > 0 and 0 < settle_s < timeout_s");
-  gripper_->command(close_, effort);
+  clearFailureReason();
+  const std::string refusal = gripper_->command(close_, effort);
+  if (!refusal.empty())
+    return failWith("the gripper refused the command: " + refusal);
   started_s_ = still_since_s_ = nowS();
   last_position_rad_ = gripper_->position();
   return NodeStatus::RUNNING;
@@ -47,14 +50,20 @@ NodeStatus GripperNode::onStart()
 
 NodeStatus GripperNode::onRunning()
 {
+  const std::string failure = gripper_->lastCommandFailure();
+  if (!failure.empty())
+    return failWith(failure);
   const double now = nowS();
   const double position = gripper_->position();
   if (std::fabs(position - last_position_rad_) > kStillRad)
     still_since_s_ = now;
   last_position_rad_ = position;
   if (now - still_since_s_ >= settle_s_)
-    return !expect_grasp_ || gripper_->isGrasping() ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
-  return now - started_s_ > timeout_s_ ? NodeStatus::FAILURE : NodeStatus::RUNNING;
+    return !expect_grasp_ || gripper_->isGrasping() ? NodeStatus::SUCCESS
+                                                    : failWith("the jaws closed and hold nothing");
+  if (now - started_s_ > timeout_s_)
+    return failWith("the jaws did not settle within timeout_s " + std::to_string(timeout_s_) + " s");
+  return NodeStatus::RUNNING;
 }
 
 }  // namespace adaptive_bt::robot_actions

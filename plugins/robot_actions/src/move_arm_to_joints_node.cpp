@@ -53,6 +53,7 @@ NodeStatus MoveArmToJointsNode::onStart()
   }
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw RuntimeError("duration_s must be a positive number of seconds");
+  clearFailureReason();
   const std::string refusal = arm_->start({ target.value() }, { duration_s });
   if (!refusal.empty())
     throw RuntimeError("the arm refused the motion: " + refusal);
@@ -61,18 +62,22 @@ NodeStatus MoveArmToJointsNode::onStart()
 
 NodeStatus MoveArmToJointsNode::onRunning()
 {
-  switch (arm_->status().state)
+  const MotionStatus status = arm_->status();
+  switch (status.state)
   {
     case MotionStatus::State::RUNNING:
       return NodeStatus::RUNNING;
     case MotionStatus::State::SUCCEEDED:
       return NodeStatus::SUCCESS;
-    case MotionStatus::State::IDLE:
     case MotionStatus::State::FAILED:
+      return failWith("the arm's motion failed: " +
+                      (status.message.empty() ? std::string("the arm gave no reason") : status.message));
     case MotionStatus::State::CANCELED:
+      return failWith("the arm's motion was cancelled by another caller");
+    case MotionStatus::State::IDLE:
       break;
   }
-  return NodeStatus::FAILURE;
+  return failWith("the arm has no motion under way (another caller replaced it)");
 }
 
 void MoveArmToJointsNode::onHalted()

@@ -20,6 +20,7 @@ NodeStatus WalkBaseNode::onStart()
   auto y = getInput<double>("y_m");
   if (!x || !y)
     throw RuntimeError(!x ? x.error() : y.error());
+  clearFailureReason();
   const std::string refusal = base_->start(x.value(), y.value(), getInput<double>("yaw_rad").value());
   if (!refusal.empty())
     throw RuntimeError("the base refused the goal: " + refusal);
@@ -28,15 +29,22 @@ NodeStatus WalkBaseNode::onStart()
 
 NodeStatus WalkBaseNode::onRunning()
 {
-  switch (base_->status().state)
+  const MotionStatus status = base_->status();
+  switch (status.state)
   {
     case MotionStatus::State::RUNNING:
       return NodeStatus::RUNNING;
     case MotionStatus::State::SUCCEEDED:
       return NodeStatus::SUCCESS;
-    default:
-      return NodeStatus::FAILURE;
+    case MotionStatus::State::FAILED:
+      return failWith("the base's walk failed: " +
+                      (status.message.empty() ? std::string("the base gave no reason") : status.message));
+    case MotionStatus::State::CANCELED:
+      return failWith("the base's walk was cancelled by another caller");
+    case MotionStatus::State::IDLE:
+      break;
   }
+  return failWith("the base has no walk under way (another caller replaced it)");
 }
 
 void WalkBaseNode::onHalted()

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "adaptive_bt/core/xml_document.h"
+#include "adaptive_bt/executor/joined_names.h"
+#include "adaptive_bt/executor/reports_failure_reason.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt
@@ -33,14 +37,6 @@ const char* toStr(GoalState state)
 
 namespace
 {
-std::string joined(const std::vector<std::string>& names)
-{
-  std::string out;
-  for (const auto& n : names)
-    out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? std::string("(none)") : out;
-}
-
 std::string readDocument(const TreeDocument& document)
 {
   if (document.path.empty())
@@ -51,6 +47,13 @@ std::string readDocument(const TreeDocument& document)
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// "node 'reach' (adaptive_bt.MoveArmToJoints) at Main/reach": the name an operator
+/// wrote, the type, and where it sits (the subtrees it is in, and its name).
+std::string describeNode(const std::string& name, const std::string& id, const std::string& path)
+{
+  return "node '" + name + "' (" + id + ") at " + path;
 }
 
 /// A blackboard key as a goal may name it: not empty, no blanks, none of the characters the
@@ -77,9 +80,13 @@ struct TaskExecutor::Goal
   std::vector<std::string> stopped_tasks;  ///< running when the stop was requested
   std::vector<std::string> started_tasks;  ///< in the order they started
   std::vector<std::string> plugin_errors;
-  // The observer refers to the tree: declared after it, so destroyed first.
+  /// The exit reason already states plugin_errors.front() (a node outside any task threw).
+  bool reason_states_plugin_error = false;
+  // The observer and the nodes below refer to the tree: declared after it, so destroyed first.
   Tree tree;
   std::unique_ptr<TreeStateObserver> observer;
+  /// The tree's nodes that say why they fail (ReportsFailureReason), by UID.
+  std::unordered_map<uint16_t, std::pair<const TreeNode*, const ReportsFailureReason*>> explaining_nodes;
 };
 
 TaskExecutor::TaskExecutor(std::shared_ptr<AdaptiveRuntime> runtime, std::shared_ptr<NodeFactory> factory,
@@ -134,7 +141,8 @@ std::string TaskExecutor::parseParams(const std::vector<std::string>& params, st
       const std::string task = key.substr(prefix.size());
       const auto tasks = runtime_->taskNames();
       if (std::find(tasks.begin(), tasks.end(), task) == tasks.end())
-        return where + ": " + prefix + "TASK=VALUE names no adaptive task of the document; its tasks: " + joined(tasks);
+        return where + ": " + prefix +
+               "TASK=VALUE names no adaptive task of the document; its tasks: " + joinedNames(tasks);
       double state = 0.0;
       size_t used = 0;
       try
@@ -163,13 +171,13 @@ TaskExecutor::StartResult TaskExecutor::start(const std::string& tree_id, const 
   const std::string id = tree_id.empty() ? main_tree_id_ : tree_id;
   if (id.empty())
   {
-    out.message = document_name_ +
-                  " names no main tree (main_tree_to_execute) and defines several; name one of: " + joined(tree_ids_);
+    out.message = document_name_ + " names no main tree (main_tree_to_execute) and defines several; name one of: " +
+                  joinedNames(tree_ids_);
     return out;
   }
   if (std::find(tree_ids_.begin(), tree_ids_.end(), id) == tree_ids_.end())
   {
-    out.message = "unknown tree '" + id + "'; " + document_name_ + " defines: " + joined(tree_ids_);
+    out.message = "unknown tree '" + id + "'; " + document_name_ + " defines: " + joinedNames(tree_ids_);
     return out;
   }
   auto goal = std::make_unique<Goal>();
@@ -229,8 +237,10 @@ std::string TaskExecutor::activate(Goal& goal)
   }
   // The adaptive tasks of this tree, in tick order, for the feedback.
   goal.tree.applyVisitor(
-      [this](TreeNode& node)
+      [this, &goal](TreeNode& node)
       {
+        if (const auto* explains = dynamic_cast<const ReportsFailureReason*>(&node))
+          goal.explaining_nodes[node.UID()] = { &node, explains };
         if (node.registrationName() != "AttemptLoop")
           return;
         if (const std::string* task = findRemap(node.config().input_ports, "task"))
@@ -353,6 +363,17 @@ NodeStatus TaskExecutor::tick()
   {
     status = active_->tree.tickOnce();
   }
+  catch (const NodeExecutionError& ex)
+  {
+    // A node outside any adaptive task (the runtime guards the plugins inside one): named in
+    // the exit reason and, as a plugin error of the goal, on the events.
+    const std::string node = describeNode(ex.nodeName(), ex.nodeId(), ex.nodePath());
+    emitExecutorEvent(RuntimeEvent::Type::PLUGIN_ERROR, node, ex.cause());
+    active_->reason_states_plugin_error = active_->plugin_errors.size() == 1;
+    failClosed("a tick threw in " + node + ": " + ex.cause());
+    activatePending();
+    return NodeStatus::FAILURE;
+  }
   catch (const std::exception& ex)
   {
     failClosed(std::string("a tick threw: ") + ex.what());
@@ -390,9 +411,40 @@ NodeStatus TaskExecutor::tick()
   else if (status == NodeStatus::SUCCESS)
     finish(GoalState::SUCCEEDED, "");
   else
-    finish(GoalState::ABORTED, "tree '" + active_->tree_id + "' returned " + toStr(status));
+    finish(GoalState::ABORTED, "tree '" + active_->tree_id + "' returned " + toStr(status) + explainFailedNodes());
   activatePending();
   return status;
+}
+
+std::string TaskExecutor::explainFailedNodes()
+{
+  // Read once, when the goal fails: the snapshot of this tick says which nodes returned
+  // FAILURE in it (their parents may have reset them to IDLE since).
+  std::string out;
+  for (const TreeStateObserver::NodeState& state : tree_state_)
+  {
+    if (state.status != NodeStatus::FAILURE)
+      continue;
+    auto it = active_->explaining_nodes.find(state.uid);
+    if (it == active_->explaining_nodes.end() || it->second.second->failureReason().empty())
+      continue;
+    const TreeNode& node = *it->second.first;
+    const std::string described = describeNode(node.name(), node.registrationName(), node.fullPath());
+    const std::string& why = it->second.second->failureReason();
+    emitExecutorEvent(RuntimeEvent::Type::NODE_FAILED, described, why);
+    out += (out.empty() ? ": " : "; ") + described + " failed: " + why;
+  }
+  return out;
+}
+
+void TaskExecutor::emitExecutorEvent(RuntimeEvent::Type type, const std::string& node, const std::string& reason)
+{
+  RuntimeEvent e;
+  e.type = type;
+  e.time_s = std::chrono::duration<double>(active_->tree.clock().now()).count();
+  e.plugin = node;
+  e.reason = reason;
+  onEvent(e);
 }
 
 void TaskExecutor::failClosed(const std::string& what)
@@ -457,11 +509,19 @@ void TaskExecutor::finish(GoalState state, const std::string& reason)
   if (!r.success)
   {
     r.exit_reason = reason + failed_tasks;
-    if (!g.plugin_errors.empty())
+    if (!g.plugin_errors.empty() && !g.reason_states_plugin_error)
       r.exit_reason += "; plugin error: " + g.plugin_errors.front();
   }
   for (const auto& [task, state] : g.known_states)
     runtime_->setKnownInitialState(task, std::nullopt);
+  // Each goal in which an adaptive task ran recorded a trial: the next such goal is the next
+  // trial. A goal that never started, or whose tree reached no adaptive task, recorded none.
+  if (!r.tasks.empty())
+  {
+    RuntimeOptions options = runtime_->options();
+    ++options.trial_index;
+    runtime_->setOptions(options);
+  }
   ended_.push_back(std::move(r));
   active_.reset();
   tree_state_.clear();
@@ -511,7 +571,13 @@ AdaptiveTaskProgress* TaskExecutor::progressOf(const std::string& task)
 
 void TaskExecutor::onEvent(const RuntimeEvent& e)
 {
-  if (active_)
+  if (active_ && e.task.empty())
+  {
+    // The executor's own events, about a node outside any adaptive task: no task's progress.
+    if (e.type == RuntimeEvent::Type::PLUGIN_ERROR)
+      active_->plugin_errors.push_back(e.plugin + ": " + e.reason);
+  }
+  else if (active_)
   {
     if (e.type == RuntimeEvent::Type::TASK_STARTED &&
         std::find(active_->started_tasks.begin(), active_->started_tasks.end(), e.task) == active_->started_tasks.end())
@@ -562,6 +628,7 @@ void TaskExecutor::onEvent(const RuntimeEvent& e)
         p->stop_reason = e.reason;
         break;
       case RuntimeEvent::Type::PLUGIN_ERROR:
+      case RuntimeEvent::Type::NODE_FAILED:
         break;
     }
     ++progress_revision_;

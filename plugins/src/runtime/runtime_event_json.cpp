@@ -82,8 +82,8 @@ void writeAttempt(std::ostringstream& o, const AttemptReport& attempt)
     << ",\"state_known\":" << (r.state_known ? "true" : "false");
   // An unknown state is null, never a made-up number.
   o << ",\"start_state\":" << (r.state_known ? number(r.start_state) : "null")
-    << ",\"end_state\":" << (r.state_known ? number(r.end_state) : "null")
-    << ",\"duration_s\":" << number(r.duration_s) << ",\"samples\":" << attempt.sample_count;
+    << ",\"end_state\":" << (r.state_known ? number(r.end_state) : "null") << ",\"duration_s\":" << number(r.duration_s)
+    << ",\"samples\":" << attempt.sample_count;
   if (attempt.counted_decided)
     o << ",\"counted\":" << (attempt.counted ? "true" : "false");
   else
@@ -110,6 +110,8 @@ const char* toStr(RuntimeEvent::Type type)
       return "plugin_error";
     case RuntimeEvent::Type::STOP_REQUESTED:
       return "stop_requested";
+    case RuntimeEvent::Type::NODE_FAILED:
+      return "node_failed";
   }
   return "?";
 }
@@ -134,6 +136,7 @@ std::string RuntimeEvent::toJson() const
         o << ",\"reason\":" << quoted(reason);
       break;
     case Type::PLUGIN_ERROR:
+    case Type::NODE_FAILED:
       o << ",\"plugin\":" << quoted(plugin) << ",\"reason\":" << quoted(reason);
       break;
     case Type::TASK_STARTED:

@@ -4,9 +4,10 @@ namespace adaptive_bt::lockstep
 {
 SimGripper::SimGripper(std::shared_ptr<sim::Simulator> sim) : sim_(std::move(sim)) {}
 
-void SimGripper::command(bool close, double max_effort_nm)
+std::string SimGripper::command(bool close, double max_effort_nm)
 {
   sim_->commandGripper(close, max_effort_nm);
+  return "";
 }
 
 bool SimGripper::isGrasping() const

@@ -214,17 +214,33 @@ private:
 };
 
 /// Thrown out of Tree::tick*() when a node's tick threw: names the node, keeps the cause.
+/// what() is "in node 'PATH' (ID): CAUSE"; the parts are kept apart for a caller that reports
+/// them in fields of its own (the executor's result and events). Built only when a tick throws.
 class NodeExecutionError : public RuntimeError
 {
 public:
-  NodeExecutionError(const std::string& node_path, const std::string& node_id, const std::string& message)
-      : RuntimeError("in node '" + node_path + "' (" + node_id + "): " + message), node_path_(node_path)
+  NodeExecutionError(const TreeNode& node, const std::string& cause)
+      : RuntimeError("in node '" + node.fullPath() + "' (" + node.registrationName() + "): " + cause),
+        node_name_(node.name()),
+        node_path_(node.fullPath()),
+        node_id_(node.registrationName()),
+        cause_(cause)
   {
   }
+  /// The node's name in the tree (its `name` attribute, or its ID when it has none).
+  const std::string& nodeName() const { return node_name_; }
+  /// Where it sits (TreeNode::fullPath()).
   const std::string& nodePath() const { return node_path_; }
+  /// Its registration ID ("adaptive_bt.MoveArmToJoints").
+  const std::string& nodeId() const { return node_id_; }
+  /// What the node threw, without the node's name.
+  const std::string& cause() const { return cause_; }
 
 private:
+  std::string node_name_;
   std::string node_path_;
+  std::string node_id_;
+  std::string cause_;
 };
 
 //----------------------------------------------------------------------------------------------

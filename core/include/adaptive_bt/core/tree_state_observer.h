@@ -25,6 +25,7 @@ public:
   {
     std::string path;  ///< TreeNode::fullPath()
     NodeStatus status;
+    uint16_t uid = 0;  ///< TreeNode::UID(): tells apart nodes whose paths are the same
   };
 
   explicit TreeStateObserver(Tree& tree);

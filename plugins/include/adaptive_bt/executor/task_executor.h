@@ -110,7 +110,17 @@ struct TreeDocument
 /// - **Fail closed.** Plugins are guarded by the runtime (a PLUGIN_ERROR event; the result
 ///   lists them). An exception that still escapes a tick (a node outside any adaptive task)
 ///   halts the tree, cancels the registry's ArmMotion and BaseMotion, and aborts the goal
-///   with the message; nothing reaches the caller.
+///   with the message; nothing reaches the caller. The node that threw is named (its name,
+///   registration ID and path, from the engine's NodeExecutionError) in the exit reason and in
+///   a PLUGIN_ERROR event of no task whose `plugin` is that node; the result lists it among
+///   the plugin errors.
+/// - **Why a tree failed.** When the root returns FAILURE, each node that says why it failed
+///   (ReportsFailureReason: the robot actions, with the hardware's words) and failed in that
+///   tick is named with its reason in the exit reason, and in a NODE_FAILED event.
+/// - **Trials.** A goal in which an adaptive task ran recorded a trial of it; when such a goal
+///   ends, the runtime's RuntimeOptions::trial_index advances by one, so each such goal is a
+///   trial of its own. A goal rejected, replaced or cancelled before it started, one whose
+///   tree did not build, or one whose tree reached no adaptive task does not advance it.
 /// - **Feedback** (progress()) is assembled from the runtime's events: per adaptive task of
 ///   the tree, the attempt, the strategy and the selector's explanation. The result carries
 ///   success, the exit reason and the counted attempts per task that ran.
@@ -202,6 +212,12 @@ private:
   void onEvent(const RuntimeEvent& event);
   AdaptiveTaskProgress* progressOf(const std::string& task);
   void finish(GoalState state, const std::string& reason);
+  /// ": node '…' (ID) at PATH failed: why; …" for each node that says why it failed
+  /// (ReportsFailureReason) and failed in the last tick, each also a NODE_FAILED event; "" when
+  /// none did.
+  std::string explainFailedNodes();
+  /// An event of the executor's own about `node` (no task), through onEvent().
+  void emitExecutorEvent(RuntimeEvent::Type type, const std::string& node, const std::string& reason);
   void failClosed(const std::string& what);
   void takeTreeState();
   void endPendingGoal(const std::string& reason);

@@ -7,12 +7,12 @@
 
 namespace adaptive_bt::lockstep
 {
-/// The simulator's gripper as GripperControl.
+/// The simulator's gripper as GripperControl: every command is taken (command() returns "").
 class SimGripper : public GripperControl
 {
 public:
   explicit SimGripper(std::shared_ptr<sim::Simulator> sim);
-  void command(bool close, double max_effort_nm) override;
+  std::string command(bool close, double max_effort_nm) override;
   bool isGrasping() const override;
   double position() const override;
 
