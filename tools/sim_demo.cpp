@@ -80,6 +80,8 @@ std::string describe(const RuntimeEvent& e)
       return out + "plugin error: " + e.plugin + ": " + e.reason;
     case RuntimeEvent::Type::STOP_REQUESTED:
       return out + "stop requested: " + e.reason;
+    case RuntimeEvent::Type::NODE_FAILED:
+      return out + "node " + e.plugin + " failed: " + e.reason;
   }
   return out;
 }

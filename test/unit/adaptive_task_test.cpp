@@ -472,9 +472,10 @@ TEST(AdaptiveTask, AStaleSensorStopsTheStrategyAndTheNextAttemptWaitsForFreshRea
   // The same strategy again (a sensor fault rules nothing out), once the readings were fresh.
   EXPECT_EQ(attempts[1].record.strategy, "low_torque");
   EXPECT_GE(attempts[1].record.started_at_s, thawed_at_s);
-  for (const auto& a : attempts)
-    if (&a != &attempts[0])
-      EXPECT_NE(a.record.outcome, AttemptOutcome::SENSOR_FAULT);
+  for (size_t k = 1; k < attempts.size(); ++k)
+  {
+    EXPECT_NE(attempts[k].record.outcome, AttemptOutcome::SENSOR_FAULT) << "attempt " << k;
+  }
 }
 
 // A stream that never comes back ends the task after sensor_timeout_s with one sensor-fault
