@@ -196,7 +196,10 @@ TEST(PerceptionAndPlanning, PerceivesTheValveThenBringsTheArmToItsPreGraspPose)
   const MotionPlan plan = planner.result();
   ASSERT_FALSE(plan.positions.empty());
   RecordProperty("pre_grasp_planning_time_ms", std::to_string(1000.0 * plan.planning_time_s));
-  EXPECT_GT(plan.planning_time_s, 0.0);
+  // ROS time the nodelet spent: under the simulator's /clock a quick plan can start and end
+  // within one clock period (a starved control thread publishes none meanwhile), so 0 is a
+  // true answer; what must not happen is a negative or non-finite one.
+  EXPECT_TRUE(std::isfinite(plan.planning_time_s) && plan.planning_time_s >= 0.0) << plan.planning_time_s;
   ASSERT_EQ(arm.run(plan, 30.0), "");
   ASSERT_TRUE(abt_test::ArmExecutor::waitUntilStill(*g_joint_states, 10.0));
 

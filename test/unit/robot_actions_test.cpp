@@ -6,7 +6,7 @@
 
 #include "../common/robot_actions_executor.h"
 #include "../common/valve_grasp_configuration.h"
-#include "adaptive_bt/executor/reports_failure_reason.h"
+#include "adaptive_bt/reports_failure_reason.h"
 #include "adaptive_bt/executor/task_executor.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/lockstep/lockstep_host.h"

@@ -10,7 +10,7 @@
 
 #include "adaptive_bt/core/xml_document.h"
 #include "adaptive_bt/executor/joined_names.h"
-#include "adaptive_bt/executor/reports_failure_reason.h"
+#include "adaptive_bt/reports_failure_reason.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "adaptive_bt/core/tree_node.h"
-#include "adaptive_bt/executor/reports_failure_reason.h"
+#include "adaptive_bt/reports_failure_reason.h"
 #include "adaptive_bt/robot_resources.h"
 
 namespace adaptive_bt::robot_actions
