@@ -75,5 +75,6 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="screen"
         args="-o $(arg bag) /clock /joint_states /tf /heartbeat /hardware/fault /hardware/damage_events
               /perceived_devices /executor/status /executor/tree_state /executor/events
-              /executor/run_task/goal /executor/run_task/feedback /executor/run_task/result"/>
+              /executor/run_task/goal /executor/run_task/feedback /executor/run_task/result
+              /executor/run_task/cancel /executor/run_task/status /arm/stop /hardware/arm_stops"/>
 </launch>

@@ -12,6 +12,10 @@
   <arg name="bag" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/needle_valve_tighten')"/>
   <arg name="plugins" default="[]"/>
   <arg name="run" default="needle_valve_tighten"/>
+  <arg name="sim" default="true"/>
+  <arg name="hardware" default=""/>
+  <arg name="rt_priority" default="0"/>
+  <arg name="manager" default="adaptive_bt_manager"/>
   <include file="$(find adaptive_bt)/launch/bringup.launch">
     <arg name="tree" value="$(find adaptive_bt)/trees/tasks/needle_valve_tighten_wrist.xml"/>
     <arg name="scene" value="$(arg scene)"/>
@@ -22,5 +26,9 @@
     <arg name="bag" value="$(arg bag)"/>
     <arg name="plugins" value="$(arg plugins)"/>
     <arg name="run" value="$(arg run)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="hardware" value="$(arg hardware)"/>
+    <arg name="rt_priority" value="$(arg rt_priority)"/>
+    <arg name="manager" value="$(arg manager)"/>
   </include>
 </launch>

@@ -19,7 +19,8 @@
   <node pkg="nodelet" type="nodelet" name="hardware" output="screen"
         args="load adaptive_bt/HardwareNodelet $(arg manager) --no-bond">
     <param name="hardware" value="$(arg hardware)"/>
-    <param name="scene" value="$(arg scene)"/>
+    <!-- The scene is the simulator's: a driver of one's own gets none (it would refuse it). -->
+    <param if="$(eval hardware == 'adaptive_bt/SimHardware')" name="scene" value="$(arg scene)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
     <param name="heartbeat_timeout_s" value="0.5"/>
     <param name="arm_thread_priority" value="$(arg rt_priority)"/>

@@ -919,7 +919,21 @@ private:
         outbox.add(gripper_.finish(GoalOutcome::SUCCEEDED, result, ""));
       }
     }
-    if (navigation_.hasActive() && !callBackend("isNavigating()", [&] { return hw_->isNavigating(); }))
+    if (navigation_.hasActive() && require_heartbeat_ &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count() >
+            heartbeat_timeout_s_)
+    {
+      // As for the arm: nobody is watching, so the base must not walk on to its goal.
+      const double since_heartbeat =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
+      callBackend("stopNavigation()", [&] { hw_->stopNavigation(); });
+      NavigateResult result;
+      result.arrived = false;
+      result.duration = navigation_duration_s_;
+      outbox.add(navigation_.finish(GoalOutcome::ABORTED, result,
+                                    "no heartbeat for " + std::to_string(since_heartbeat) + " s: the base stopped"));
+    }
+    else if (navigation_.hasActive() && !callBackend("isNavigating()", [&] { return hw_->isNavigating(); }))
     {
       NavigateResult result;
       result.arrived = true;

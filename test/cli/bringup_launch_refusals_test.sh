@@ -62,6 +62,35 @@ expect_accepted simulated
 expect_accepted simulated_naming_the_simulator hardware:=adaptive_bt/SimHardware
 expect_accepted own_driver sim:=false hardware:=my_pkg/MyDriver
 
+# expect_params NAME LAUNCH PRESENT_REGEX ABSENT_REGEX ARGS...: `roslaunch --dump-params` lists a
+# parameter matching PRESENT_REGEX and none matching ABSENT_REGEX ("" skips a check).
+expect_params() {
+  local name=$1 file=$2 present=$3 absent=$4
+  shift 4
+  local out
+  out=$(roslaunch --dump-params "$file" "$@" 2>&1)
+  if [ -n "$present" ] && ! grep -qE "$present" <<<"$out"; then
+    echo "FAIL $name: no parameter matching '$present' for $*: $out"
+    failures=$((failures + 1))
+  elif [ -n "$absent" ] && grep -qE "$absent" <<<"$out"; then
+    echo "FAIL $name: a parameter matching '$absent' for $*: $(grep -E "$absent" <<<"$out")"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+# The scene is the simulator's: a driver of one's own gets none (a plugin refuses parameters it
+# does not read, so it would not start).
+expect_params scene_for_the_simulator "$launch" '^/hardware/scene: ' '' tree:="$tree"
+expect_params no_scene_for_a_driver "$launch" '^/hardware/hardware: my_pkg/MyDriver' '^/hardware/scene:' \
+  tree:="$tree" sim:=false hardware:=my_pkg/MyDriver
+# The task file passes bringup's arguments through: a driver, and the stop path's priority.
+task="$src/launch/needle_valve_tighten.launch"
+expect_params task_file_takes_a_driver "$task" '^/hardware/hardware: my_pkg/MyDriver' '^/hardware/scene:' \
+  sim:=false hardware:=my_pkg/MyDriver
+expect_params task_file_rt_priority_executor "$task" '^/executor/tick_thread_priority: 10$' '' rt_priority:=10
+expect_params task_file_rt_priority_hardware "$task" '^/hardware/arm_thread_priority: 10$' '' rt_priority:=10
+
 if [ $failures -ne 0 ]; then
   echo "$failures case(s) failed"
   exit 1

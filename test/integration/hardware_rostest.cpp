@@ -230,6 +230,38 @@ TEST(HardwareNodelet, CancellingNavigationStopsTheBase)
   EXPECT_NEAR(baseX(buffer), stopped, 1e-3);
 }
 
+// The base, like the arm, stops when the heartbeat stops: the executor that sent it is gone, so
+// nobody would stop it at its goal (before the fix it walked on and the goal SUCCEEDED).
+TEST(HardwareNodelet, BaseStopsWhenTheHeartbeatStops)
+{
+  actionlib::SimpleActionClient<adaptive_bt::NavigateBaseAction> base("base/navigate", true);
+  ASSERT_TRUE(base.waitForServer(ros::Duration(20.0)));
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  ASSERT_TRUE(waitFor([&] { return std::isfinite(baseX(buffer)); }, 10.0)) << "no world->base transform";
+  const PlanarPose start = basePose(buffer);
+  adaptive_bt::NavigateBaseGoal far;
+  far.x = start.x_m + 3.0;  // 10 s at 0.3 m/s
+  far.y = start.y_m;
+  far.yaw = start.yaw_rad;
+  base.sendGoal(far);
+  ASSERT_TRUE(waitFor([&] { return baseX(buffer) > start.x_m + 0.05; }, 5.0)) << "the base did not start walking";
+  g_heartbeat = false;
+  ASSERT_TRUE(base.waitForResult(ros::Duration(5.0))) << "the base walked on without a heartbeat";
+  g_heartbeat = true;
+  EXPECT_EQ(base.getState(), actionlib::SimpleClientGoalState::ABORTED) << base.getState().getText();
+  EXPECT_NE(base.getState().getText().find("no heartbeat"), std::string::npos) << base.getState().getText();
+  EXPECT_FALSE(base.getResult()->arrived);
+  ros::Duration(0.2).sleep();
+  const double stopped = baseX(buffer);
+  ros::Duration(1.0).sleep();
+  EXPECT_NEAR(baseX(buffer), stopped, 1e-3) << "the base kept walking";
+  EXPECT_LT(stopped, start.x_m + 1.5);
+  // Back where it started, for the tests after this one.
+  base.sendGoal([&] { adaptive_bt::NavigateBaseGoal back = far; back.x = start.x_m; return back; }());
+  ASSERT_TRUE(base.waitForResult(ros::Duration(10.0)));
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
