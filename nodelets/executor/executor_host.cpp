@@ -281,8 +281,11 @@ void ExecutorHost::advertise()
       ros::WallDuration(1.0 / params_.min_tick_rate_hz),
       [this](const ros::SteadyTimerEvent&)
       {
+        // Half a period: the timer's own jitter must not skip a tick, or two periods could pass
+        // without one (the timer fires once a period; a tick less than half a period ago, on a
+        // joint state, makes this one unnecessary).
         const double since_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_tick_).count();
-        if (since_s >= 1.0 / params_.min_tick_rate_hz)
+        if (since_s >= 0.5 / params_.min_tick_rate_hz)
           tick();
       });
   heartbeat_timer_ =
@@ -411,7 +414,9 @@ void ExecutorHost::cancelCb(Server::GoalHandle gh)
       executor_->cancel(id, "cancelled by the RunTask client");
       break;
     }
-  publishChanges();
+  // Ticked now, not at the next joint state: the running strategy is halted (the arm's motion
+  // cancelled, the direct stop sent) in this callback, and the recovery starts.
+  tick();
 }
 
 //---------------------------------------------------------------------------------- outputs

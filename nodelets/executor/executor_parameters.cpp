@@ -1,5 +1,6 @@
 #include "executor_parameters.h"
 
+#include <ros/names.h>
 #include <ros/param.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
@@ -330,14 +331,25 @@ ExecutorParameters readExecutorParameters(const ros::NodeHandle& pnh)
     { "heartbeat_topic", &p.heartbeat_topic },       { "fault_topic", &p.fault_topic },
     { "gripper_joint", &p.gripper_joint },           { "arm_stop_topic", &p.arm_stop_topic },
   };
+  // roscpp would refuse a malformed name only when a client or subscriber is made from it, in
+  // words that name no parameter: checked here.
+  const auto checkGraphName = [](const char* name, const std::string& value)
+  {
+    std::string why;
+    if (!value.empty() && !ros::names::validate(value, why))
+      fail(name, "is '" + value + "', not a valid ROS name (" + why + "); expected e.g. arm/execute_trajectory");
+  };
   for (const auto& [name, value] : names)
   {
     readString(pnh, name, *value);
     if (value->empty())
       fail(name, "is empty; expected a name");
+    checkGraphName(name, *value);
   }
   readString(pnh, "perception_action", p.perception_action);
   readString(pnh, "planning_action", p.planning_action);
+  checkGraphName("perception_action", p.perception_action);
+  checkGraphName("planning_action", p.planning_action);
   readBool(pnh, "wait_for_perception_planning", p.wait_for_perception_planning);
   if (p.wait_for_perception_planning && (p.perception_action.empty() || p.planning_action.empty()))
     fail("wait_for_perception_planning",

@@ -236,10 +236,10 @@ private:
     }
     if (!(period_s_ > 0.0))
     {
-      NODELET_FATAL("hardware nodelet '%s': cannot start: hardware '%s' has a control period of %g s; it must be "
-                    "positive",
-                    getName().c_str(), type.c_str(),
-                    period_s_);
+      NODELET_FATAL(
+          "hardware nodelet '%s': cannot start: hardware '%s' has a control period of %g s; it must be "
+          "positive",
+          getName().c_str(), type.c_str(), period_s_);
       hw_.reset();
       return;
     }
@@ -648,8 +648,8 @@ private:
           "most %g Hz, "
           "frames '%s' -> '%s' -> '%s'; expected a positive size, focal lengths and rate and three frame "
           "names",
-          getName().c_str(), type.c_str(), camera_.width_px, camera_.height_px, camera_.fx_px, camera_.fy_px, camera_.max_rate_hz,
-          camera_.parent_frame.c_str(), camera_.body_frame.c_str(), camera_.optical_frame.c_str());
+          getName().c_str(), type.c_str(), camera_.width_px, camera_.height_px, camera_.fx_px, camera_.fy_px,
+          camera_.max_rate_hz, camera_.parent_frame.c_str(), camera_.body_frame.c_str(), camera_.optical_frame.c_str());
       return false;
     }
     // The mount does not move on its link: static transforms, sent once (latched).

@@ -167,6 +167,14 @@ TEST(ExecutorPlugins, BadInputFailsAtStartWithItsMessage)
         p.setParam("min_tick_rate_hz", -5.0);
       },
       "parameter ~min_tick_rate_hz: is -5.000000; expected a rate above 0 Hz" },
+    { "/bad_action_name_executor",
+      [&](ros::NodeHandle& p)
+      {
+        p.setParam("tree", good_tree);
+        p.setParam("plugins", good_plugins);
+        p.setParam("arm_action", std::string("arm x"));
+      },
+      "parameter ~arm_action: is 'arm x', not a valid ROS name" },
     { "/misspelt_rate_executor",
       [&](ros::NodeHandle& p)
       {

@@ -258,7 +258,13 @@ TEST(HardwareNodelet, BaseStopsWhenTheHeartbeatStops)
   EXPECT_NEAR(baseX(buffer), stopped, 1e-3) << "the base kept walking";
   EXPECT_LT(stopped, start.x_m + 1.5);
   // Back where it started, for the tests after this one.
-  base.sendGoal([&] { adaptive_bt::NavigateBaseGoal back = far; back.x = start.x_m; return back; }());
+  base.sendGoal(
+      [&]
+      {
+        adaptive_bt::NavigateBaseGoal back = far;
+        back.x = start.x_m;
+        return back;
+      }());
   ASSERT_TRUE(base.waitForResult(ros::Duration(10.0)));
 }
 

@@ -456,6 +456,26 @@ TEST(TaskExecutor, CancellingThePendingGoalEndsItWithoutRunning)
   EXPECT_TRUE(k.read_values.empty());
 }
 
+// A hardware fault (haltNow, aborted) ends the waiting goal as it ends the running one:
+// aborted with the fault, not "cancelled" (before the fix it ended PREEMPTED).
+TEST(TaskExecutor, AHardwareFaultAbortsThePendingGoalToo)
+{
+  ExecutorKit k(std::string(kEndlessTask) + R"(<BehaviorTree ID="Other"><ReadTarget value="1"/></BehaviorTree>)");
+  const auto first = k.executor->start("", {});
+  k.tick();
+  const auto second = k.executor->start("Other", {});
+  k.executor->haltNow("hardware fault: write() threw", true);
+  const auto ended = k.executor->takeEndedGoals();
+  ASSERT_EQ(ended.size(), 2u);
+  for (const auto& g : ended)
+  {
+    EXPECT_EQ(g.state, GoalState::ABORTED) << g.goal << ": " << g.exit_reason;
+    EXPECT_THAT(g.exit_reason, HasSubstr("hardware fault: write() threw")) << g.goal;
+  }
+  EXPECT_TRUE(ended[0].goal == second.goal || ended[1].goal == second.goal);
+  EXPECT_TRUE(ended[0].goal == first.goal || ended[1].goal == first.goal);
+}
+
 TEST(TaskExecutor, AStrategyThatThrowsFailsClosedAndIsReported)
 {
   ExecutorKit k(R"(<BehaviorTree ID="Main"><AdaptiveTask name="t" max_attempts="1">

@@ -283,9 +283,9 @@ void TaskExecutor::endUnstarted(const Goal& goal, GoalState state, const std::st
   ended_.push_back(std::move(r));
 }
 
-void TaskExecutor::endPendingGoal(const std::string& reason)
+void TaskExecutor::endPendingGoal(const std::string& reason, GoalState state)
 {
-  endUnstarted(*pending_, GoalState::PREEMPTED, reason);
+  endUnstarted(*pending_, state, reason);
   pending_.reset();
 }
 
@@ -335,8 +335,11 @@ void TaskExecutor::cancelAll(const std::string& reason)
 
 void TaskExecutor::haltNow(const std::string& reason, bool aborted)
 {
+  // A goal that was waiting ends as the running one does: aborted (a hardware fault) or
+  // preempted (a stop).
   if (pending_)
-    endPendingGoal("cancelled before it started: " + reason);
+    endPendingGoal(std::string(aborted ? "aborted before it started: " : "cancelled before it started: ") + reason,
+                   aborted ? GoalState::ABORTED : GoalState::PREEMPTED);
   if (!active_)
     return;
   try

@@ -220,7 +220,7 @@ private:
   void emitExecutorEvent(RuntimeEvent::Type type, const std::string& node, const std::string& reason);
   void failClosed(const std::string& what);
   void takeTreeState();
-  void endPendingGoal(const std::string& reason);
+  void endPendingGoal(const std::string& reason, GoalState state = GoalState::PREEMPTED);
   /// Reports a goal that never ran (replaced, cancelled while pending, could not start).
   void endUnstarted(const Goal& goal, GoalState state, const std::string& reason);
 
