@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <algorithm>
+
 #include "../common/valve_grasp_configuration.h"
+#include "adaptive_bt/RuntimeEvent.h"
 #include "adaptive_bt/sim/scene.h"
 #include "executor_test_helpers.h"
 
@@ -17,6 +20,7 @@ using abt_test::waitFor;
 TEST(ExecutorCancel, StopsTheArmRunsTheRecoveryThenPreempts)
 {
   abt_test::ExecutorWatch watch;
+  abt_test::LatestMessage<adaptive_bt::RuntimeEvent> events(watch.nh, "/executor/events");
   ASSERT_EQ(watch.waitReady(60.0), "");
   auto& joints = watch.joints;
   auto& arm_results = watch.arm_results;
@@ -61,6 +65,14 @@ TEST(ExecutorCancel, StopsTheArmRunsTheRecoveryThenPreempts)
   EXPECT_EQ(result->tasks[0].task, "tighten_release");
   EXPECT_TRUE(result->tasks[0].stopped);
   EXPECT_EQ(result->tasks[0].counted_attempts, 0);  // the halted attempt does not count
+  // The attempt the cancel stopped (the last one) is recorded as halted, with the cancel's reason.
+  const auto all_events = events.history();
+  const auto halted = std::find_if(all_events.rbegin(), all_events.rend(),
+                                   [](const adaptive_bt::RuntimeEvent& e)
+                                   { return e.type == "attempt_ended" && e.task == "tighten_release"; });
+  ASSERT_NE(halted, all_events.rend()) << "no attempt_ended event of tighten_release";
+  EXPECT_EQ(halted->outcome, "halted") << halted->reason;
+  EXPECT_NE(halted->reason.find("stopped: cancelled by the RunTask client"), std::string::npos) << halted->reason;
 
   // When the result came the recovery had finished: the gripper open, the arm where it started.
   const sensor_msgs::JointState end = joints.last();
