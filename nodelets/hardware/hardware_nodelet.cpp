@@ -872,14 +872,16 @@ private:
     have_reading = true;
     if (has_camera_)
       exposeIfDueLocked(state);
+    // Once per period, for the arm and the base alike.
+    const double since_heartbeat =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
+    const bool heartbeat_lost = require_heartbeat_ && since_heartbeat > heartbeat_timeout_s_;
     if (trajectory_.hasActive())
     {
-      const double since_heartbeat =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
       const TrajectoryStatus st = callBackend("trajectoryStatus()", [&] { return hw_->trajectoryStatus(); });
       TrajectoryResult result;
       result.peak_effort = st.peak_effort_nm;
-      if (require_heartbeat_ && since_heartbeat > heartbeat_timeout_s_)
+      if (heartbeat_lost)
       {
         callBackend("stopTrajectory()", [&] { hw_->stopTrajectory(); });
         result.error_code = TrajectoryResult::HEARTBEAT_LOST;
@@ -919,13 +921,9 @@ private:
         outbox.add(gripper_.finish(GoalOutcome::SUCCEEDED, result, ""));
       }
     }
-    if (navigation_.hasActive() && require_heartbeat_ &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count() >
-            heartbeat_timeout_s_)
+    if (navigation_.hasActive() && heartbeat_lost)
     {
       // As for the arm: nobody is watching, so the base must not walk on to its goal.
-      const double since_heartbeat =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_heartbeat_).count();
       callBackend("stopNavigation()", [&] { hw_->stopNavigation(); });
       NavigateResult result;
       result.arrived = false;

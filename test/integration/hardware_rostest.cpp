@@ -186,6 +186,19 @@ TEST(HardwareNodelet, GripperAndBaseActions)
   EXPECT_NEAR(base.getResult()->duration, 0.3 / 0.3, 1e-6);  // 0.3 m at 0.3 m/s
 }
 
+namespace
+{
+/// A goal 3 m ahead of `start` (10 s at 0.3 m/s), facing as it does.
+adaptive_bt::NavigateBaseGoal threeMetresAhead(const PlanarPose& start)
+{
+  adaptive_bt::NavigateBaseGoal far;
+  far.x = start.x_m + 3.0;
+  far.y = start.y_m;
+  far.yaw = start.yaw_rad;
+  return far;
+}
+}  // namespace
+
 // Cancelling a navigation goal stops the base where it is (issue 7); a newer goal replaces the
 // running one, which ends PREEMPTED instead of staying ACTIVE.
 TEST(HardwareNodelet, CancellingNavigationStopsTheBase)
@@ -198,10 +211,7 @@ TEST(HardwareNodelet, CancellingNavigationStopsTheBase)
   const PlanarPose start = basePose(buffer);
   const double x0 = start.x_m;
 
-  adaptive_bt::NavigateBaseGoal far;
-  far.x = x0 + 3.0;  // 10 s at 0.3 m/s
-  far.y = start.y_m;
-  far.yaw = start.yaw_rad;
+  const adaptive_bt::NavigateBaseGoal far = threeMetresAhead(start);
   base.sendGoal(far);
   ASSERT_TRUE(waitFor([&] { return baseX(buffer) > x0 + 0.05; }, 5.0)) << "the base did not start walking";
   base.cancelGoal();
@@ -240,10 +250,7 @@ TEST(HardwareNodelet, BaseStopsWhenTheHeartbeatStops)
   tf2_ros::TransformListener listener(buffer);
   ASSERT_TRUE(waitFor([&] { return std::isfinite(baseX(buffer)); }, 10.0)) << "no world->base transform";
   const PlanarPose start = basePose(buffer);
-  adaptive_bt::NavigateBaseGoal far;
-  far.x = start.x_m + 3.0;  // 10 s at 0.3 m/s
-  far.y = start.y_m;
-  far.yaw = start.yaw_rad;
+  const adaptive_bt::NavigateBaseGoal far = threeMetresAhead(start);
   base.sendGoal(far);
   ASSERT_TRUE(waitFor([&] { return baseX(buffer) > start.x_m + 0.05; }, 5.0)) << "the base did not start walking";
   g_heartbeat = false;
