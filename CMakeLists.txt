@@ -196,7 +196,8 @@ abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
     conditions/src/sensor_health_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
-  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp)
+  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp
+          strategies/src/side_grasp_twist_strategy.cpp strategies/src/grasp_owner.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
 abt_plugin_library(robot_actions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/robot_actions/include
@@ -463,6 +464,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The lockstep host: simulator, resources and runtime together.
   abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
   target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(side_grasp_twist_test test/unit/side_grasp_twist_test.cpp)
+  target_link_libraries(side_grasp_twist_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 

@@ -98,6 +98,30 @@ void ArmModel::externalWrenchTorques(const std::vector<Eigen::Isometry3d>& f, co
   }
 }
 
+Vector6d ArmModel::leastEffortWrenchAbout(const std::vector<Eigen::Isometry3d>& f, const Eigen::Vector3d& point,
+                                          const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
+                                          double torque_nm) const
+{
+  // JJᵀ from the joint columns J_i = [z_i × (p − o_i); z_i] of the revolute joints.
+  Eigen::Matrix<double, 6, 6> jjt = Eigen::Matrix<double, 6, 6>::Zero();
+  for (size_t i = 0; i < joints_.size(); ++i)
+  {
+    const Eigen::Vector3d z = f[i].linear() * joints_[i].axis;
+    Vector6d column;
+    column << z.cross(point - f[i].translation()), z;
+    jjt.noalias() += column * column.transpose();
+  }
+  // A joint barely contributing must not make the share blow up: 1e-6 is far below the
+  // smallest eigenvalue of the Z1's JJᵀ away from its singularities (about 1e-3).
+  jjt.diagonal().array() += 1e-6;
+  Eigen::Vector3d r = point - axis_point;
+  r -= r.dot(axis) * axis;
+  Vector6d c;
+  c << axis.cross(r), axis;
+  const Vector6d k = jjt.ldlt().solve(c);
+  return torque_nm * k / c.dot(k);
+}
+
 Eigen::Isometry3d ArmModel::toolPose(const Eigen::VectorXd& q) const
 {
   return frames(q).back();

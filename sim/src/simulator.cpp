@@ -333,8 +333,9 @@ void Simulator::tryGrasp()
     else
       continue;
     grasp_ = g;
-    log("grasp", g.name + (g.kind == GraspKind::VALVE_HEAD_ON ? " head-on"
-                                                              : " side, lever " + std::to_string(g.lever_m) + " m"));
+    log("grasp",
+        g.name + (g.kind == GraspKind::VALVE_HEAD_ON ? " head-on"
+                                                     : " side, " + std::to_string(g.lever_m) + " m from the stem"));
     return;
   }
   for (size_t i = 0; i < estops_.size(); ++i)
@@ -428,10 +429,14 @@ void Simulator::step()
       moment = tau * spec.axis_world;
     else
     {
-      Eigen::Vector3d r = p_tool - spec.hub_world;
-      r -= r.dot(spec.axis_world) * spec.axis_world;
-      const Eigen::Vector3d tangent = spec.axis_world.cross(r).normalized();
-      force = (tau / grasp_.lever_m) * tangent;
+      // A rigid grasp of the bar's end or the rim: the jaws carry a moment as well as a force,
+      // so the valve's torque about its stem is shared between them as the arm's joints are
+      // loaded least (ArmModel::leastEffortWrenchAbout); the stem's bearing takes the rest.
+      const Eigen::Matrix3d to_base = mount.linear().transpose();
+      const Vector6d w_side = arm.leastEffortWrenchAbout(
+          frames, mount.inverse() * p_tool, mount.inverse() * spec.hub_world, to_base * spec.axis_world, tau);
+      force = mount.linear() * w_side.head<3>();
+      moment = mount.linear() * w_side.tail<3>();
     }
   }
   for (size_t i = 0; i < estops_.size(); ++i)

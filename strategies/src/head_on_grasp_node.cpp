@@ -4,6 +4,7 @@
 
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/joint_twist_strategy.h"
+#include "grasp_owner.h"
 
 namespace adaptive_bt::strategies
 {
@@ -14,7 +15,9 @@ HeadOnGraspNode::HeadOnGraspNode(const std::string& name, const NodeConfig& conf
 
 NodeStatus HeadOnGraspNode::onStart()
 {
-  if (!owner_->hasSetup() || owner_->gripper().isGrasping())
+  // Keep a grasp of its own or one the host made; let go of another strategy's (after a
+  // switch from the side grasp) and grasp head-on.
+  if (!owner_->hasSetup() || (owner_->gripper().isGrasping() && !holdsOthersGrasp(owner_->gripper(), owner_)))
     return NodeStatus::SUCCESS;
   if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
     return fail("the gripper refused to open for the grasp: " + refusal);
@@ -44,6 +47,7 @@ NodeStatus HeadOnGraspNode::requestApproachPlan()
   request.kind = MotionPlanRequest::Kind::TO_TOOL_POSE;
   request.goal_tool_pose = pre_grasp;
   request.speed_factor = owner_->approachSpeedFactor();
+  request.allowed_contact = owner_->device();  // the open jaws may still be round the handle
   const std::string why = owner_->planner().request(request);
   if (!why.empty())
     return fail("cannot plan the approach to " + owner_->device() + ": " + why);
@@ -79,7 +83,8 @@ NodeStatus HeadOnGraspNode::onRunning()
   {
     case Phase::OPENING:
     {
-      if (!settle_.settled(gripper.position()))
+      // Under ROS the open command reaches the jaws through a queue: still holding is not open.
+      if (!settle_.settled(gripper.position()) || gripper.isGrasping())
         return NodeStatus::RUNNING;
       const std::string why = perception.request(owner_->device());
       if (!why.empty())
@@ -176,6 +181,7 @@ NodeStatus HeadOnGraspNode::onRunning()
         return NodeStatus::RUNNING;
       if (!gripper.isGrasping())
         return fail("the gripper closed on nothing at " + owner_->device() + "'s hub");
+      noteGraspOwner(gripper, owner_);
       owner_->noteSetupDone();
       return NodeStatus::SUCCESS;
   }

@@ -222,7 +222,8 @@ TEST(ArmModel, ExternalWrenchTorquesMatchAStaticEquilibrium)
 TEST(ArmModel, HeadOnMomentLoadsOnlyTheWristRoll)
 {
   // A moment about the tool's x axis (a valve's stem, head-on) is carried by joint6 alone;
-  // the same torque as a tangential force at a 27.5 mm lever (side grasp) loads the big joints.
+  // the same torque as a tangential push at a 27.5 mm lever (a fingertip at the bar's end,
+  // carrying no moment) loads the big joints.
   const ArmModel arm = ArmModel::z1();
   const Eigen::VectorXd q = forward();
   const Eigen::Isometry3d tool = arm.toolPose(q);
@@ -238,6 +239,28 @@ TEST(ArmModel, HeadOnMomentLoadsOnlyTheWristRoll)
   const Eigen::VectorXd t2 = arm.externalWrenchTorques(q, side, tool.translation());
   EXPECT_GT(std::fabs(t2[1]), 10.0);  // joint2 carries tens of N·m for a 2 N·m valve
   EXPECT_NEAR(t2[5], 0.0, 1e-9);
+}
+
+TEST(ArmModel, LeastEffortWrenchMeetsTheTorqueAndLoadsTheJointsLeast)
+{
+  // A rigid grasp 27.5 mm out from a stem along the tool's z: of the wrenches with the valve's
+  // 2 N·m about the stem, the least-effort one loads the joints (Σ τ²) no more than the pure
+  // moment or the tangential push, and far less than the push.
+  const ArmModel arm = ArmModel::z1();
+  const Eigen::VectorXd q = forward();
+  const auto frames = arm.frames(q);
+  const Eigen::Isometry3d tool = frames.back();
+  const Eigen::Vector3d axis = tool.linear().col(0);
+  const Eigen::Vector3d stem = tool.translation() - 0.0275 * tool.linear().col(2);
+  const Vector6d w = arm.leastEffortWrenchAbout(frames, tool.translation(), stem, axis, 2.0);
+  const Eigen::Vector3d r = tool.translation() - stem;
+  EXPECT_NEAR(axis.dot(w.tail<3>() + r.cross(w.head<3>())), 2.0, 1e-9);
+  Vector6d moment, push;
+  moment << Eigen::Vector3d::Zero(), 2.0 * axis;
+  push << (2.0 / 0.0275) * axis.cross(r).normalized(), Eigen::Vector3d::Zero();
+  const double least = arm.externalWrenchTorques(q, w, tool.translation()).squaredNorm();
+  EXPECT_LE(least, arm.externalWrenchTorques(q, moment, tool.translation()).squaredNorm() + 1e-9);
+  EXPECT_LT(least, 0.01 * arm.externalWrenchTorques(q, push, tool.translation()).squaredNorm());
 }
 
 TEST(ArmModel, InverseKinematicsRoundTrip)

@@ -46,6 +46,18 @@ inline Eigen::Isometry3d sideGraspPose(const Eigen::Isometry3d& device_pose_base
   return pose;
 }
 
+/// A side grasp that also carries a moment: the tool at `radius_m` out along the handle, its jaws
+/// closing across the bar (along the tangent of the turn), its approach tilted by `tilt_rad` from
+/// the device's −z towards the hub, so the wrist sits outside the handle's end and the wrist roll
+/// stands across the stem instead of along it (docs/tasks.md, "The high-torque side grasp").
+inline Eigen::Isometry3d tiltedSideGraspPose(const Eigen::Isometry3d& device_pose_base, double handle_angle_rad,
+                                             double radius_m, double tilt_rad)
+{
+  Eigen::Isometry3d pose = sideGraspPose(device_pose_base, handle_angle_rad, radius_m);
+  pose.linear() = pose.linear() * Eigen::AngleAxisd(-tilt_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
 /// `tool_pose` moved back against its approach direction by `distance_m`.
 inline Eigen::Isometry3d backedOff(const Eigen::Isometry3d& tool_pose, double distance_m)
 {

@@ -68,6 +68,16 @@ public:
   void frames(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const;
   void externalWrenchTorques(const std::vector<Eigen::Isometry3d>& frames, const Vector6d& wrench_base,
                              const Eigen::Vector3d& point_base_m, Eigen::VectorXd& out) const;
+  /// The wrench [force; moment] a rigid grasp at `point_base_m` passes to the arm when the
+  /// grasped body can move only about one axis and resists that motion with `torque_nm`: of all
+  /// the wrenches whose moment about the axis (through `axis_point_base_m` along the unit
+  /// `axis_base`) is `torque_nm`, the one that loads the joints least, Σ τ_i², which is how an
+  /// arm whose joints are equally stiff shares a statically indeterminate load (the bearing of
+  /// the body takes the rest). Closed form: w = τ (JJᵀ)⁻¹c / (cᵀ(JJᵀ)⁻¹c), c = [a × r; a], with a
+  /// small regularization near singular configurations. Allocates nothing.
+  Vector6d leastEffortWrenchAbout(const std::vector<Eigen::Isometry3d>& frames, const Eigen::Vector3d& point_base_m,
+                                  const Eigen::Vector3d& axis_point_base_m, const Eigen::Vector3d& axis_base,
+                                  double torque_nm) const;
   /// The same from frames already computed (the simulator computes them once per step).
   Jacobian jacobianAt(const std::vector<Eigen::Isometry3d>& frames, const Eigen::Vector3d& point_base_m) const;
   Eigen::VectorXd gravityTorques(const std::vector<Eigen::Isometry3d>& frames, const Eigen::Vector3d& gravity,
