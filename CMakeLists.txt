@@ -62,6 +62,7 @@ add_library(adaptive_bt_core
   core/src/blackboard.cpp
   core/src/builtin_nodes.cpp
   core/src/clock.cpp
+  core/src/document_models.cpp
   core/src/factory.cpp
   core/src/script.cpp
   core/src/test_leaves.cpp
@@ -136,6 +137,7 @@ target_link_libraries(adaptive_bt_api INTERFACE adaptive_bt_core adaptive_bt_exp
 add_library(adaptive_bt_runtime
   plugins/src/runtime/adaptive_runtime.cpp
   plugins/src/runtime/adaptive_task_expansion.cpp
+  plugins/src/runtime/adaptive_task_models.cpp
   plugins/src/runtime/adaptive_task_spec.cpp
   plugins/src/runtime/adaptive_task_validation.cpp
   plugins/src/runtime/attempt_ledger.cpp
@@ -210,9 +212,20 @@ add_custom_command(OUTPUT ${ABT_REGISTRY_SOURCE}
   COMMAND ${ABT_PYTHON3} ${ABT_GENERATOR} ${ABT_PLUGIN_DESCRIPTION} registry ${ABT_REGISTRY_SOURCE} ${ABT_SHIPPED_LIBRARIES}
   DEPENDS ${ABT_PLUGIN_DESCRIPTION} ${ABT_GENERATOR}
   COMMENT "in-process registry of the shipped plugins from plugin_description.xml")
+# What plugin_description.xml declares beyond the classes (their parameters), without them.
+set(ABT_PARAMETERS_SOURCE ${ABT_GENERATED_DIR}/shipped_plugin_parameters.cpp)
+add_custom_command(OUTPUT ${ABT_PARAMETERS_SOURCE}
+  COMMAND ${ABT_PYTHON3} ${ABT_GENERATOR} ${ABT_PLUGIN_DESCRIPTION} parameters ${ABT_PARAMETERS_SOURCE}
+  DEPENDS ${ABT_PLUGIN_DESCRIPTION} ${ABT_GENERATOR}
+  COMMENT "declared parameters of the shipped plugins from plugin_description.xml")
+add_library(adaptive_bt_shipped_parameters STATIC ${ABT_PARAMETERS_SOURCE})
+target_include_directories(adaptive_bt_shipped_parameters PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/shipped/include>)
+target_link_libraries(adaptive_bt_shipped_parameters PUBLIC adaptive_bt_api)
 add_library(adaptive_bt_shipped_registry STATIC ${ABT_REGISTRY_SOURCE})
 target_include_directories(adaptive_bt_shipped_registry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugins/shipped/include>)
+target_link_libraries(adaptive_bt_shipped_registry PUBLIC adaptive_bt_shipped_parameters)
 foreach(lib ${ABT_SHIPPED_LIBRARIES})
   target_link_libraries(adaptive_bt_shipped_registry PUBLIC ${lib}_classes)
 endforeach()
@@ -331,7 +344,7 @@ if(NOT ADAPTIVE_BT_ROS_FREE_ONLY)
   # Tools load every plugin, ours included, through pluginlib, as an integrator's would be.
   add_executable(bt_run tools/bt_run.cpp)
   target_compile_definitions(bt_run PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
-  target_link_libraries(bt_run adaptive_bt_runtime adaptive_bt_plugin_loader)
+  target_link_libraries(bt_run adaptive_bt_runtime adaptive_bt_plugin_loader adaptive_bt_shipped_parameters)
   add_executable(sim_demo tools/sim_demo.cpp)
   target_compile_definitions(sim_demo PRIVATE ADAPTIVE_BT_WITH_PLUGINS)
   target_link_libraries(sim_demo adaptive_bt_lockstep adaptive_bt_plugin_loader)
@@ -465,6 +478,9 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  # The Groot2 models: of <AdaptiveTask> against its parser and the shipped plugins, of documents.
+  abt_add_unit_test(groot_models_test test/unit/groot_models_test.cpp)
+  target_link_libraries(groot_models_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 
   # Perception on images of the synthetic wrist camera, and behind DevicePerception in lockstep.
   abt_add_unit_test(camera_scene_test test/unit/camera_scene_test.cpp)
@@ -480,6 +496,11 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   add_test(NAME bt_run_cli_test
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bt_run_cli_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli)
+
+  # Every shipped tree carries the Groot2 model of what it uses, as bt_run --models has it.
+  add_test(NAME tree_models_test
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/tree_models_test.sh ${CMAKE_BINARY_DIR}/bin/bt_run
+            ${CMAKE_CURRENT_SOURCE_DIR} ${ABT_PYTHON3})
 
   # The include rules of docs/architecture.md.
   add_test(NAME layering_test COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/layering_test.sh

@@ -36,7 +36,7 @@ DEB_PACKAGES := \
 
 SETUP_STAMP := $(BUILD_DIR)/.setup-$(shell echo $(DEB_PACKAGES) | md5sum | cut -c1-8)
 
-.PHONY: all setup build test test-asan bench bench-reaction fuzz run run-lockstep format clean
+.PHONY: all setup build test test-asan bench bench-reaction fuzz run run-lockstep models format clean
 
 all: build
 
@@ -137,6 +137,14 @@ run-lockstep: build
 	$(BUILD_DIR)/bin/sim_demo
 	@echo "== the same engine without a robot: an adaptive task with scripted stand-in strategies"
 	$(BUILD_DIR)/bin/bt_run trees/examples/adaptive_task.xml 2>/dev/null
+
+# The Groot2 model (TreeNodesModel) of every shipped tree, refreshed from what it uses and what
+# bt_run --models says (docs/engine.md, "Groot2"); ctest's tree_models_test checks it. Only bt_run
+# is built. MODEL_TREES names other files.
+MODEL_TREES ?= $(shell find trees -name '*.xml' | sort)
+models: $(SETUP_STAMP) $(BUILD_DIR)/Makefile
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target bt_run
+	$(BUILD_DIR)/bin/bt_run --plugins shipped --write-models $(MODEL_TREES)
 
 format:
 	find core plugins conditions strategies sim perception planning nodelets tools test bench \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i

@@ -6,6 +6,10 @@
   generate_plugin_sources.py DESCRIPTION.xml registry OUT.cpp LIBRARY...
       addShippedPlugins() and createShippedNodeLibrary() over those libraries, for tools and
       tests that run without pluginlib
+  generate_plugin_sources.py DESCRIPTION.xml parameters OUT.cpp
+      declareShippedPluginParameters() (each class's <parameter> elements) and
+      shippedNodeLibraryNames(), which need none of the classes (bt_run --models links it
+      with pluginlib as without)
 
 Each class's header follows the project's convention: adaptive_bt::ns::CamelName is declared in
 adaptive_bt/ns/camel_name.h. A library or class that breaks the convention is an error naming it.
@@ -59,8 +63,32 @@ def load(path):
             if not name or not cpp_type or not base:
                 fail("%s: a <class> of %s lacks name, type or base_class_type" % (path, lib_path))
             classes.append((name, cpp_type, base))
+            PARAMETERS[name] = parameters_of(cls, path)
         libraries[m.group(1)] = classes
     return libraries
+
+
+# Lookup name -> [(name, type, default, description)] of each class's <parameter> elements.
+PARAMETERS = {}
+
+
+def parameters_of(cls, path):
+    out, seen = [], set()
+    for p in cls.iter("parameter"):
+        name, cpp_type = p.get("name"), p.get("type")
+        if not name or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name) or not cpp_type:
+            fail("%s: class %s: a <parameter> needs a name that is an identifier and a type, found name=%r type=%r"
+                 % (path, cls.get("name"), name, cpp_type))
+        if name in seen or name in ("name", "type"):
+            fail("%s: class %s: parameter '%s' is %s" % (path, cls.get("name"), name,
+                 "declared twice" if name in seen else "the element's own attribute, not a parameter"))
+        seen.add(name)
+        out.append((name, cpp_type, p.get("default", ""), " ".join((p.text or "").split())))
+    return out
+
+
+def cpp_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def write(out_path, text):
@@ -105,14 +133,14 @@ def registry(libraries, names, out_path, source):
                      % (name, library, base))
             headers.add(header_of(cpp_type))
     lines = ["// Generated from %s by cmake/generate_plugin_sources.py: do not edit." % os.path.basename(source),
-             '#include "adaptive_bt/shipped_plugins.h"', ""]
+             '#include "adaptive_bt/shipped_plugins.h"', '#include "adaptive_bt/shipped_plugin_parameters.h"', ""]
     for header in sorted(headers):
         lines.append('#include "%s"' % header)
     lines += ["", "namespace adaptive_bt", "{",
               "void addShippedPlugins(PluginCatalog& catalog)", "{"]
     for name, cpp_type, base in catalog:
         lines.append('  catalog.add<%s, %s>("%s");' % (base, cpp_type, name))
-    lines += ["}", "",
+    lines += ["  declareShippedPluginParameters(catalog);", "}", "",
               "std::shared_ptr<NodeLibrary> createShippedNodeLibrary(const std::string& lookup_name)", "{"]
     for name, cpp_type in node_libraries:
         lines.append('  if (lookup_name == "%s")' % name)
@@ -127,13 +155,40 @@ def registry(libraries, names, out_path, source):
     write(out_path, "\n".join(lines) + "\n")
 
 
+def parameters(libraries, out_path, source):
+    lines = ["// Generated from %s by cmake/generate_plugin_sources.py: do not edit." % os.path.basename(source),
+             '#include "adaptive_bt/shipped_plugin_parameters.h"', "",
+             "namespace adaptive_bt", "{",
+             "void declareShippedPluginParameters(PluginCatalog& catalog)", "{"]
+    node_libraries = []
+    for library in libraries.values():
+        for name, _, base in library:
+            if base == NODE_LIBRARY_BASE:
+                node_libraries.append(name)
+            if base not in CATALOG_BASES:
+                continue
+            lines.append("  catalog.declareParameters(%s, {" % cpp_string(name))
+            for pname, ptype, pdefault, pdescription in PARAMETERS[name]:
+                lines.append("    { %s, %s, %s, %s }," % (cpp_string(pname), cpp_string(ptype), cpp_string(pdefault),
+                                                          cpp_string(pdescription)))
+            lines.append("  });")
+    lines += ["}", "", "std::vector<std::string> shippedNodeLibraryNames()", "{", "  return {"]
+    for name in node_libraries:
+        lines.append("    %s," % cpp_string(name))
+    lines += ["  };", "}", "", "}  // namespace adaptive_bt"]
+    write(out_path, "\n".join(lines) + "\n")
+
+
 def main(argv):
     if len(argv) >= 5 and argv[2] == "exports" and len(argv) == 5:
         exports(load(argv[1]), argv[3], argv[4], argv[1])
+    elif len(argv) == 4 and argv[2] == "parameters":
+        parameters(load(argv[1]), argv[3], argv[1])
     elif len(argv) >= 5 and argv[2] == "registry":
         registry(load(argv[1]), argv[4:], argv[3], argv[1])
     else:
-        fail("usage: DESCRIPTION.xml exports LIBRARY OUT.cpp | DESCRIPTION.xml registry OUT.cpp LIBRARY...")
+        fail("usage: DESCRIPTION.xml exports LIBRARY OUT.cpp | DESCRIPTION.xml registry OUT.cpp LIBRARY... | "
+             "DESCRIPTION.xml parameters OUT.cpp")
 
 
 if __name__ == "__main__":

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "adaptive_bt/adaptive_runtime.h"
+#include "adaptive_bt/core/document_models.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/core/test_leaves.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/shipped_plugin_parameters.h"
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
 #include "adaptive_bt/plugin_loader.h"
 #else
@@ -34,6 +36,7 @@ const char* const kUsage =
     "       bt_run [--plugins NAME,...] --bench-load N FILE.xml\n"
     "       bt_run [--plugins NAME,...] --expand FILE.xml\n"
     "       bt_run [--plugins NAME,...] --models\n"
+    "       bt_run [--plugins NAME,...] --write-models FILE.xml...\n"
     "  (any form also takes --experience DB: record adaptive tasks' attempts into an experience store)\n"
     "\n"
     "  --steps S        comma-separated steps: t (tickExactlyOnce), T (tickOnce), sleep:MS,\n"
@@ -43,8 +46,12 @@ const char* const kUsage =
     "  --bench-ticks N  5 batches of N root ticks; prints 'ns_per_tick X' (median batch)\n"
     "  --bench-load N   5 batches of N parse+instantiate; prints 'us_per_load X' (median batch)\n"
     "  --expand FILE    prints the tree with adaptive tasks expanded into engine nodes\n"
-    "  --models         prints the TreeNodesModel XML of every registered node\n"
-    "  --plugins LIST   loads node libraries by lookup name first (e.g. my_pkg/MyNodes)\n"
+    "  --models         prints the TreeNodesModel XML of every registered node and of <AdaptiveTask>\n"
+    "                   and its elements (Groot2)\n"
+    "  --write-models   writes into each FILE the TreeNodesModel of the nodes it uses (Groot2),\n"
+    "                   replacing the one it has; the rest of the file stays as it is\n"
+    "  --plugins LIST   loads node libraries by lookup name first (e.g. my_pkg/MyNodes); 'shipped'\n"
+    "                   stands for every node library adaptive_bt ships\n"
     "exit status: 0 run completed, 1 a tick threw, 2 bad arguments or a tree that does not load,\n"
     "             3 the 10000-tick cap was reached\n";
 
@@ -69,12 +76,14 @@ struct Options
   bool has_steps = false;
   bool trace = false;
   bool models = false;
+  bool write_models = false;
   bool expand = false;
   long bench_ticks = 0;
   long bench_load = 0;
   std::vector<std::string> plugins;
   std::string experience;
   std::string file;
+  std::vector<std::string> model_files;  ///< --write-models
 };
 
 [[noreturn]] void usageError(const std::string& message)
@@ -175,6 +184,8 @@ Options parseArgs(int argc, char** argv)
       o.trace = true;
     else if (a == "--models")
       o.models = true;
+    else if (a == "--write-models")
+      o.write_models = true;
     else if (a == "--expand")
       o.expand = true;
     else if (a == "--bench-ticks")
@@ -200,9 +211,19 @@ Options parseArgs(int argc, char** argv)
     else
       positional.push_back(a);
   }
-  const int modes = int(o.models) + int(o.expand) + int(o.bench_ticks > 0) + int(o.bench_load > 0);
+  const int modes =
+      int(o.models) + int(o.write_models) + int(o.expand) + int(o.bench_ticks > 0) + int(o.bench_load > 0);
   if (modes > 1)
-    usageError("--models, --expand, --bench-ticks and --bench-load exclude each other");
+    usageError("--models, --write-models, --expand, --bench-ticks and --bench-load exclude each other");
+  if (o.write_models)
+  {
+    if (positional.empty())
+      usageError("--write-models needs one or more tree files");
+    if (o.has_steps || o.trace)
+      usageError("--steps and --trace do not combine with --write-models");
+    o.model_files = positional;
+    return o;
+  }
   if (o.models)
   {
     if (!positional.empty())
@@ -267,6 +288,29 @@ int benchLoad(const NodeFactory& factory, const std::string& file, long n)
     batches.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / double(n));
   }
   std::printf("us_per_load %.1f\n", median(batches));
+  return kExitOk;
+}
+
+/// Rewrites each file's TreeNodesModel from what it uses; says per file what it did.
+int writeModels(const NodeFactory& factory, const std::vector<std::string>& files)
+{
+  for (const std::string& file : files)
+  {
+    const std::string text = readFile(file);
+    const XmlElement model = documentNodesModel(factory, parseXml(text, file));
+    const std::string updated = withTreeNodesModel(text, model, file);
+    if (updated == text)
+    {
+      std::cout << file << ": model up to date (" << model.children.size() << " entries)\n";
+      continue;
+    }
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << updated;
+    out.close();
+    if (!out)
+      throw RuntimeError(file + ": cannot write the refreshed model into the file");
+    std::cout << file << ": model written (" << model.children.size() << " entries)\n";
+  }
   return kExitOk;
 }
 
@@ -388,6 +432,7 @@ int main(int argc, char** argv)
   auto catalog = std::make_shared<PluginCatalog>();
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
   plugins.installInto(*catalog);
+  declareShippedPluginParameters(*catalog);  // for the models of <AdaptiveTask>'s elements
 #else
   addShippedPlugins(*catalog);
 #endif
@@ -413,7 +458,19 @@ int main(int argc, char** argv)
 
   try
   {
+    std::vector<std::string> libraries;
     for (const auto& name : options.plugins)
+    {
+      if (name != "shipped")
+      {
+        libraries.push_back(name);
+        continue;
+      }
+      for (const auto& shipped : shippedNodeLibraryNames())
+        if (shipped != "adaptive_bt/TestLeavesLibrary")  // bt_run registers the test leaves itself
+          libraries.push_back(shipped);
+    }
+    for (const auto& name : libraries)
     {
 #ifdef ADAPTIVE_BT_WITH_PLUGINS
       plugins.loadNodeLibrary(name, factory);
@@ -433,6 +490,8 @@ int main(int argc, char** argv)
       std::cout << factory.treeNodesModelXml(true);
       return kExitOk;
     }
+    if (options.write_models)
+      return writeModels(factory, options.model_files);
     if (options.expand)
     {
       std::cout << factory.expandToXml(readFile(options.file), options.file);

@@ -180,6 +180,8 @@ void NodeFactory::registerBuilder(const NodeManifest& manifest, NodeBuilder buil
     throw LogicError("registerBuilder(" + manifest.registration_id + "): no builder function");
   if (registry_.count(manifest.registration_id))
     throw LogicError("a node with ID '" + manifest.registration_id + "' is already registered");
+  if (element_models_.count(manifest.registration_id))
+    throw LogicError("'" + manifest.registration_id + "' is an element read by an expander (registerElementModel())");
   registry_[manifest.registration_id] = { std::make_shared<const NodeManifest>(manifest), std::move(builder) };
 }
 
@@ -1070,6 +1072,60 @@ std::string NodeFactory::expandToXml(const std::string& xml, const std::string& 
   return writeXml(root);
 }
 
+void NodeFactory::registerElementModel(NodeManifest model)
+{
+  if (model.registration_id.empty() || model.type == NodeType::UNDEFINED)
+    throw LogicError("registerElementModel(): the model needs an ID and a node kind");
+  if (registry_.count(model.registration_id))
+    throw LogicError("registerElementModel(): '" + model.registration_id + "' is a registered node type");
+  const std::string id = model.registration_id;
+  element_models_[id] = std::move(model);
+}
+
+const NodeManifest* NodeFactory::elementModel(StringView id) const
+{
+  auto it = element_models_.find(std::string(id));
+  return it == element_models_.end() ? nullptr : &it->second;
+}
+
+namespace
+{
+XmlElement modelElement(const NodeManifest& m)
+{
+  XmlElement model;
+  model.tag = toStr(m.type);
+  model.attributes.emplace_back("ID", m.registration_id);
+  for (const auto& [name, info] : m.ports)
+  {
+    XmlElement port;
+    port.tag = info.direction() == PortDirection::INPUT    ? "input_port"
+               : info.direction() == PortDirection::OUTPUT ? "output_port"
+                                                           : "inout_port";
+    port.attributes.emplace_back("name", name);
+    port.attributes.emplace_back("type", info.typeName());
+    if (info.defaultValue())
+      port.attributes.emplace_back("default", *info.defaultValue());
+    port.text = info.description();
+    model.children.push_back(std::move(port));
+  }
+  if (!m.description.empty() && model.children.empty())
+    model.text = m.description;
+  return model;
+}
+}  // namespace
+
+XmlElement NodeFactory::nodeModel(StringView id) const
+{
+  const std::string key(id);
+  auto reg = registry_.find(key);
+  if (reg != registry_.end())
+    return modelElement(*reg->second.manifest);
+  auto element = element_models_.find(key);
+  if (element != element_models_.end())
+    return modelElement(element->second);
+  throw LogicError("nodeModel(): '" + key + "' is neither a registered node type nor an element model");
+}
+
 std::string NodeFactory::treeNodesModelXml(bool include_builtin) const
 {
   XmlElement root;
@@ -1077,31 +1133,19 @@ std::string NodeFactory::treeNodesModelXml(bool include_builtin) const
   root.attributes.emplace_back("BTCPP_format", "4");
   XmlElement models;
   models.tag = "TreeNodesModel";
+  std::vector<std::string> ids;
   for (const auto& id : registeredIDs())
   {
     const NodeManifest& m = *registry_.at(id).manifest;
     if ((m.builtin && !include_builtin) || m.type == NodeType::SUBTREE)
       continue;
-    XmlElement model;
-    model.tag = toStr(m.type);
-    model.attributes.emplace_back("ID", m.registration_id);
-    for (const auto& [name, info] : m.ports)
-    {
-      XmlElement port;
-      port.tag = info.direction() == PortDirection::INPUT    ? "input_port"
-                 : info.direction() == PortDirection::OUTPUT ? "output_port"
-                                                             : "inout_port";
-      port.attributes.emplace_back("name", name);
-      port.attributes.emplace_back("type", info.typeName());
-      if (info.defaultValue())
-        port.attributes.emplace_back("default", *info.defaultValue());
-      port.text = info.description();
-      model.children.push_back(std::move(port));
-    }
-    if (!m.description.empty() && model.children.empty())
-      model.text = m.description;
-    models.children.push_back(std::move(model));
+    ids.push_back(id);
   }
+  for (const auto& kv : element_models_)
+    ids.push_back(kv.first);
+  std::sort(ids.begin(), ids.end());
+  for (const auto& id : ids)
+    models.children.push_back(nodeModel(id));
   root.children.push_back(std::move(models));
   return writeXml(root);
 }

@@ -19,4 +19,13 @@
       </Fallback>
     </RetryUntilSuccessful>
   </BehaviorTree>
+
+  <TreeNodesModel>
+    <Action ID="TestAction">
+      <input_port name="script" type="std::string">statuses returned tick by tick: S, F, R</input_port>
+    </Action>
+    <Condition ID="TestCondition">
+      <input_port name="script" type="std::string">statuses returned tick by tick: S, F</input_port>
+    </Condition>
+  </TreeNodesModel>
 </root>

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "adaptive_bt/experience/attempt_record.h"
 #include "adaptive_bt/experience/task_state.h"
 #include "adaptive_bt/plugin_base.h"
+#include "adaptive_bt/plugin_parameter.h"
 
 namespace adaptive_bt
 {
@@ -63,6 +65,16 @@ public:
 
   virtual ConditionKind kind() const = 0;
   ReattemptCause reattemptCause() const { return cause_; }
+
+  /// The parameters every condition accepts, read by this base before onConfigure() (keep the
+  /// two together): the Groot2 model of <TaskCondition> and <StrategyCondition> declares them
+  /// beside each class's own.
+  static std::vector<PluginParameter> commonParameters()
+  {
+    return { { "reattempt", "std::string", "",
+               "how a re-attempt after it fired is accounted: counted, regrasp, strategy_switch or not_counted "
+               "(default: the class's own)" } };
+  }
 
 protected:
   virtual ConditionResult onCheck(const ConditionContext& context) = 0;

@@ -11,6 +11,7 @@
 
 #include "adaptive_bt/core/basic_types.h"
 #include "adaptive_bt/core/exceptions.h"
+#include "adaptive_bt/plugin_parameter.h"
 
 namespace adaptive_bt
 {
@@ -93,6 +94,20 @@ public:
     return out;
   }
 
+  /// Declares the parameters class `lookup_name` accepts (for tools: the Groot2 model of the
+  /// plugin elements); replaces an earlier declaration. Creating plugins does not use it.
+  void declareParameters(const std::string& lookup_name, std::vector<PluginParameter> parameters)
+  {
+    parameters_[lookup_name] = std::move(parameters);
+  }
+
+  /// The declared parameters of `lookup_name`, or nullptr when none were declared.
+  const std::vector<PluginParameter>* declaredParameters(const std::string& lookup_name) const
+  {
+    auto it = parameters_.find(lookup_name);
+    return it == parameters_.end() ? nullptr : &it->second;
+  }
+
 private:
   template <typename Base>
   static std::type_index key()
@@ -102,6 +117,7 @@ private:
   std::map<std::type_index, std::map<std::string, std::function<std::shared_ptr<void>()>>> creators_;
   Fallback fallback_;
   Lister lister_;
+  std::map<std::string, std::vector<PluginParameter>> parameters_;
 };
 
 }  // namespace adaptive_bt

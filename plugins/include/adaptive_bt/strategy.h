@@ -7,6 +7,7 @@
 #include "adaptive_bt/condition.h"
 #include "adaptive_bt/core/factory.h"
 #include "adaptive_bt/plugin_base.h"
+#include "adaptive_bt/plugin_parameter.h"
 
 namespace adaptive_bt
 {
@@ -97,6 +98,26 @@ public:
 
   /// "<name>.<local>": node IDs of this instance.
   std::string nodeId(const std::string& local) const { return name() + "." + local; }
+
+  /// The parameters every strategy accepts, read by this base before onConfigure() (keep the
+  /// two together): the Groot2 model of <Strategy> declares them beside each class's own.
+  static std::vector<PluginParameter> commonParameters()
+  {
+    const NominalTiming nominal;
+    return {
+      { "joints", "std::vector<std::string>", "", "joints with a safe effort limit, e.g. \"joint2;joint6\"" },
+      { "effort_limits_nm", "std::vector<double>", "", "safe effort limit of each of 'joints' (N·m), positive" },
+      { "nominal_attempt_duration_s", "double", parameterText(nominal.attempt_duration_s),
+        "the selector's duration of one attempt before any is recorded (s)" },
+      { "nominal_progress_per_attempt", "double", parameterText(nominal.progress_per_attempt),
+        "the selector's task-state change of one attempt before any is recorded" },
+      { "nominal_overhead_s", "double", parameterText(nominal.overhead_s),
+        "approach, grasp and retract: what a switch to this strategy costs (s)" },
+      { "parameter_name", "std::string", "speed_factor", "name of the parameter the selector chooses" },
+      { "parameter_min", "double", "", "lower end of a continuous parameter (> 0); absent: the parameter is fixed" },
+      { "parameter_max", "double", "1", "upper end of a continuous parameter (>= parameter_min)" },
+    };
+  }
 
   /// Why the subtree is failing, in words ("the needle_valve was not found: ..."): a node of
   /// the strategy says so before it returns FAILURE, and the attempt records it as its reason.

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "adaptive_bt/runtime/adaptive_task_expansion.h"
+#include "adaptive_bt/runtime/adaptive_task_models.h"
 #include "adaptive_bt/runtime/adaptive_task_spec.h"
 #include "adaptive_bt/runtime/adaptive_task_validation.h"
 #include "nodes/attempt_loop_node.h"
@@ -259,6 +260,10 @@ void AdaptiveRuntime::install(NodeFactory& factory)
                                                "<AdaptiveTask>: the adaptive runtime no longer exists");
                              return impl->expand(e, ctx);
                            });
+  // For Groot2 (bt_run --models): the task element and its children, with the parameters
+  // the catalog's classes declare now.
+  for (NodeManifest& model : adaptiveTaskElementModels(*impl_->context->catalog))
+    factory.registerElementModel(std::move(model));
   using namespace runtime;
   Impl::registerTaskNode<AttemptLoopNode>(factory, impl_, "AttemptLoop",
                                           "re-attempts an adaptive task; only counted attempts use up max_attempts");

@@ -104,6 +104,14 @@ public:
   void registerExpander(const std::string& tag, XmlExpander expander);
   bool hasExpander(StringView tag) const;
 
+  /// Declares, for Groot2, the model (kind, ports, description) of an element that is no node
+  /// type: a macro element (<AdaptiveTask>) or an element only its expander reads (its
+  /// <Strategy>...). treeNodesModelXml() and nodeModel() give it like a node type's; loading
+  /// does not use it. Replaces an earlier model of the same ID; an ID of a node type is a
+  /// LogicError.
+  void registerElementModel(NodeManifest model);
+  const NodeManifest* elementModel(StringView id) const;
+
   /// Resolves `<include ros_pkg="P" path="..."/>`: returns the folder of package P.
   /// Without a resolver such includes are a load error.
   void setPackageResolver(std::function<std::string(const std::string& package)> resolver);
@@ -125,8 +133,11 @@ public:
   /// Loads and validates a document and returns it as XML with every macro element expanded.
   std::string expandToXml(const std::string& xml, const std::string& file_name = {}) const;
 
-  /// The <TreeNodesModel> of the registered nodes (Groot2 reads it).
+  /// The <TreeNodesModel> of the registered nodes and element models (Groot2 reads it).
   std::string treeNodesModelXml(bool include_builtin = true) const;
+  /// The model entry of one registered node type or element model (`<Action ID="...">` with
+  /// its ports), as treeNodesModelXml() writes it; throws LogicError for an unknown ID.
+  XmlElement nodeModel(StringView id) const;
 
   /// The clock trees run on (default: the steady clock).
   void setClock(std::shared_ptr<const Clock> clock) { clock_ = std::move(clock); }
@@ -160,6 +171,7 @@ private:
   std::vector<std::shared_ptr<void>> keep_alive_;
   std::unordered_map<std::string, Registration> registry_;
   std::unordered_map<std::string, XmlExpander> expanders_;
+  std::map<std::string, NodeManifest> element_models_;
   std::shared_ptr<ScriptingEnums> enums_;
   std::function<std::string(const std::string&)> package_resolver_;
   Library registered_trees_;

@@ -39,6 +39,15 @@ public:
     return info;
   }
 
+  /// A type known only by its name, for models of elements that are not node ports (e.g. the
+  /// parameters of an adaptive task's plugins in its Groot2 model): no converter, any value.
+  static TypeInfo named(std::string type_name)
+  {
+    TypeInfo info;
+    info.type_name_ = std::move(type_name);
+    return info;
+  }
+
   const std::type_index& type() const { return type_; }
   const std::string& typeName() const { return type_name_; }
   /// False for AnyTypeAllowed and Any: such entries take whatever is written first.
