@@ -194,9 +194,10 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
           plugins/estimators/src/valve_rotation_estimator.cpp)
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
-    conditions/src/sensor_health_condition.cpp)
+    conditions/src/sensor_health_condition.cpp conditions/src/button_state_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
-  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp)
+  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp
+    strategies/src/button_press_strategy.cpp strategies/src/press_node.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
 abt_plugin_library(robot_actions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/robot_actions/include
@@ -444,6 +445,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(selector_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(conditions_test test/unit/conditions_test.cpp)
   target_link_libraries(conditions_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(button_state_condition_test test/unit/button_state_condition_test.cpp)
+  target_link_libraries(button_state_condition_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(adaptive_task_test test/unit/adaptive_task_test.cpp)
   target_link_libraries(adaptive_task_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(plugin_errors_test test/unit/plugin_errors_test.cpp)
@@ -463,6 +466,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The lockstep host: simulator, resources and runtime together.
   abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
   target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(lockstep_estop_test test/unit/lockstep_estop_test.cpp)
+  target_link_libraries(lockstep_estop_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 

@@ -102,9 +102,12 @@ NodeStatus HeadOnGraspNode::onRunning()
       if (observation_.quality < owner_->minPerceptionQuality())
         return fail(owner_->device() + " was found with quality " + std::to_string(observation_.quality) +
                     ", below the " + std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
-      if (!(observation_.handle_symmetry_rad > 0.0))
+      if (owner_->roundHead())
+        observation_.handle_angle_rad = 0.0;  // a round head is gripped the same at any angle
+      else if (!(observation_.handle_symmetry_rad > 0.0))
         return fail(owner_->device() + "'s handle angle was not measured: " + observation_.message);
-      owner_->rememberObservation(observation_);
+      else
+        owner_->rememberObservation(observation_);
       candidates_ = { Candidate { 1.0, {}, -1.0 }, Candidate { -1.0, {}, -1.0 } };
       planning_ = 0;
       plan_failures_.clear();

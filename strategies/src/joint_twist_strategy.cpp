@@ -235,6 +235,10 @@ void JointTwistStrategy::onConfigure(const ParameterMap& params, const ResourceR
   grasp_speed_m_s_ = params.get<double>("grasp_speed_m_s", grasp_speed_m_s_);
   min_perception_quality_ = params.get<double>("min_perception_quality", min_perception_quality_);
   handle_symmetry_rad_ = params.get<double>("handle_symmetry_rad", handle_symmetry_rad_);
+  const std::string handle = params.get<std::string>("handle", "bar");
+  if (handle != "bar" && handle != "round")
+    throw RuntimeError(describe() + ": handle must be 'bar' or 'round', got '" + handle + "'");
+  round_head_ = handle == "round";
   if (!(approach_offset_m_ > 0.0) || !(approach_speed_factor_ > 0.0) || approach_speed_factor_ > 1.0 ||
       !(grasp_speed_m_s_ > 0.0) || min_perception_quality_ < 0.0 || min_perception_quality_ > 1.0 ||
       !(handle_symmetry_rad_ > 0.0))

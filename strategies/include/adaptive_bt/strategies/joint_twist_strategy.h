@@ -46,6 +46,9 @@ namespace adaptive_bt::strategies
 ///   grasp_speed_m_s: 0.03   the straight move onto the hub
 ///   min_perception_quality: 0.2
 ///   handle_symmetry_rad: 3.14159  until perception has measured it
+///   handle: bar             bar: perception must measure the handle's angle (a T-bar);
+///                           round: the jaws grip the head at any angle (an e-stop's), so
+///                           none is needed and the regrasp turns by handle_symmetry_rad
 ///   (plus the standard Strategy parameters: joints, effort_limits_nm, nominal_*)
 /// \endcode
 class JointTwistStrategy : public Strategy
@@ -80,6 +83,8 @@ public:
     handle_symmetry_rad_ = observation.handle_symmetry_rad;
   }
   double handleSymmetryRad() const { return handle_symmetry_rad_; }
+  /// `handle: round`: the head is gripped at any angle, no handle angle is needed.
+  bool roundHead() const { return round_head_; }
 
   /// How far the twisting joint can still turn in the twisting direction from `q`, within the
   /// margin (negative when it is already past it).
@@ -100,6 +105,7 @@ private:
   double grasp_speed_m_s_ = 0.03;
   double min_perception_quality_ = 0.2;
   double handle_symmetry_rad_ = M_PI;
+  bool round_head_ = false;
   double wind_speed_rad_s_ = 1.5;
   double limit_margin_rad_ = 0.1;
   double grip_effort_nm_ = 10.0;

@@ -1,0 +1,167 @@
+#include "press_node.h"
+
+#include "adaptive_bt/motion_requests.h"
+#include "adaptive_bt/strategies/button_press_strategy.h"
+
+namespace adaptive_bt::strategies
+{
+PressNode::PressNode(const std::string& name, const NodeConfig& config, ButtonPressStrategy* owner)
+    : StatefulActionNode(name, config), owner_(owner)
+{
+}
+
+NodeStatus PressNode::fail(const std::string& why)
+{
+  owner_->noteFailure(why);
+  return NodeStatus::FAILURE;
+}
+
+NodeStatus PressNode::onStart()
+{
+  if (const std::string refusal = owner_->gripper().command(true, owner_->gripEffortNm()); !refusal.empty())
+    return fail("the gripper refused to close into a pusher: " + refusal);
+  phase_ = Phase::CLOSING;
+  settle_.reset();
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus PressNode::requestStraight(const Eigen::Isometry3d& pose, double speed_m_s, Phase planning,
+                                      const std::string& what)
+{
+  MotionPlanRequest request;
+  request.kind = MotionPlanRequest::Kind::CARTESIAN;
+  request.waypoints = { pose };
+  request.linear_speed_m_s = speed_m_s;
+  request.allowed_contact = owner_->device();
+  const std::string why = owner_->planner().request(request);
+  if (!why.empty())
+    return fail("cannot plan the " + what + " of " + owner_->device() + ": " + why);
+  phase_ = planning;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus PressNode::startWhenPlanned(Phase moving, const std::string& what)
+{
+  MotionPlanner& planner = owner_->planner();
+  const MotionPlanner::State state = planner.state();
+  if (state == MotionPlanner::State::PLANNING)
+    return NodeStatus::RUNNING;
+  if (state != MotionPlanner::State::SUCCEEDED || planner.result().positions.empty())
+    return fail("no " + what + " of " + owner_->device() + " was planned: " + planner.result().message);
+  const std::string why = owner_->arm().start(planner.result().positions, planner.result().times_from_start_s);
+  if (!why.empty())
+    return fail("the arm refused the " + what + ": " + why);
+  phase_ = moving;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus PressNode::waitForMotion(const std::string& what, bool& arrived)
+{
+  arrived = false;
+  const MotionStatus st = owner_->arm().status();
+  if (st.state == MotionStatus::State::RUNNING)
+    return NodeStatus::RUNNING;
+  if (st.state != MotionStatus::State::SUCCEEDED)
+    return fail("the " + what + " of " + owner_->device() + " did not arrive: " + st.message);
+  arrived = true;
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus PressNode::onRunning()
+{
+  DevicePerception& perception = owner_->perception();
+  bool arrived = false;
+  switch (phase_)
+  {
+    case Phase::CLOSING:
+    {
+      if (!settle_.settled(owner_->gripper().position()))
+        return NodeStatus::RUNNING;
+      const std::string why = perception.request(owner_->device());
+      if (!why.empty())
+        return fail("cannot perceive " + owner_->device() + ": " + why);
+      phase_ = Phase::PERCEIVING;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::PERCEIVING:
+    {
+      switch (perception.state())
+      {
+        case DevicePerception::State::PENDING:
+        case DevicePerception::State::IDLE:
+          return NodeStatus::RUNNING;
+        case DevicePerception::State::SUCCEEDED:
+          break;
+        default:
+          return fail(owner_->device() + " was not found: " + perception.result().message);
+      }
+      const DeviceObservation& seen = perception.result();
+      if (seen.quality < owner_->minPerceptionQuality())
+        return fail(owner_->device() + " was found with quality " + std::to_string(seen.quality) + ", below the " +
+                    std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
+      // The tool on the button's axis pointing into it (a round head: any roll about the axis
+      // pushes the same; the device's x keeps the jaws as perception saw the tag).
+      const Eigen::Isometry3d at_top = motion_requests::headOnGraspPose(seen.pose_base, 0.0);
+      press_ = motion_requests::backedOff(at_top, -owner_->maxPushM());
+      pre_press_ = motion_requests::preGraspPose(at_top, owner_->approachOffsetM());
+      MotionPlanRequest request;
+      request.kind = MotionPlanRequest::Kind::TO_TOOL_POSE;
+      request.goal_tool_pose = pre_press_;
+      request.speed_factor = owner_->approachSpeedFactor();
+      const std::string why = owner_->planner().request(request);
+      if (!why.empty())
+        return fail("cannot plan the approach to " + owner_->device() + ": " + why);
+      phase_ = Phase::PLANNING_APPROACH;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::PLANNING_APPROACH:
+      return startWhenPlanned(Phase::APPROACHING, "approach");
+    case Phase::APPROACHING:
+    {
+      const NodeStatus s = waitForMotion("approach", arrived);
+      return arrived ? requestStraight(press_, owner_->pushSpeedMS(), Phase::PLANNING_PUSH, "push") : s;
+    }
+    case Phase::PLANNING_PUSH:
+      return startWhenPlanned(Phase::PUSHING, "push");
+    case Phase::PUSHING:
+    {
+      // The measured stroke ends the push: the base yields under the force, so how far the
+      // plan went says little about how far the head went.
+      if (owner_->deviceState().latest().stroke_m >= owner_->pressStrokeM())
+      {
+        owner_->arm().cancel();
+        return requestStraight(pre_press_, owner_->retractSpeedMS(), Phase::PLANNING_RETRACT, "retract");
+      }
+      const NodeStatus s = waitForMotion("push", arrived);
+      return arrived ? requestStraight(pre_press_, owner_->retractSpeedMS(), Phase::PLANNING_RETRACT, "retract") : s;
+    }
+    case Phase::PLANNING_RETRACT:
+      return startWhenPlanned(Phase::RETRACTING, "retract");
+    case Phase::RETRACTING:
+    {
+      const NodeStatus s = waitForMotion("retract", arrived);
+      return arrived ? NodeStatus::SUCCESS : s;
+    }
+  }
+  return NodeStatus::FAILURE;
+}
+
+void PressNode::onHalted()
+{
+  switch (phase_)
+  {
+    case Phase::PERCEIVING:
+      owner_->perception().cancel();
+      break;
+    case Phase::PLANNING_APPROACH:
+    case Phase::PLANNING_PUSH:
+    case Phase::PLANNING_RETRACT:
+      owner_->planner().cancel();
+      break;
+    default:
+      break;
+  }
+  owner_->arm().cancel();
+}
+
+}  // namespace adaptive_bt::strategies

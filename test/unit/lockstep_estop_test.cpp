@@ -1,0 +1,159 @@
+// The e-stop tasks of the paper end to end in lockstep, with shipped plugins only, from their
+// default scenes and trees: estop_press (ButtonPressStrategy: perceive, approach, push a bounded
+// stroke, retract) and estop_release (JointTwistStrategy on the round head: grasp head-on,
+// twist against the reset torque), each with the adaptive tree and the paper's baseline. The
+// task conditions read the latch measured from the tool's position (DeviceStateSource); the
+// checks below read the simulator's own button, which nothing in the trees sees.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "adaptive_bt/adaptive_runtime.h"
+#include "adaptive_bt/experience/sqlite_experience_store.h"
+#include "adaptive_bt/lockstep/lockstep_host.h"
+#include "adaptive_bt/shipped_plugins.h"
+#include "adaptive_bt/sim/scene.h"
+
+using namespace adaptive_bt;
+using ::testing::HasSubstr;
+
+namespace
+{
+/// What one run of a task's tree did, from the tree's report and the simulator.
+struct EStopRun
+{
+  NodeStatus status = NodeStatus::IDLE;
+  double simulated_s = 0.0;
+  std::vector<std::string> attempts;  ///< "strategy: outcome reason"
+  int counted_attempts = 0;
+  bool latched_at_end = false;
+  int latch_count = 0;
+  int damage_events = 0;
+  std::vector<double> peak_effort_nm;  ///< per joint, |effort| over the whole run
+  double max_effort_ratio = 0.0;       ///< the report's largest effort / safe limit
+  std::string story;                   ///< everything, for a failing assertion
+};
+
+EStopRun runTask(const std::string& task, const std::string& variant, sim::SceneConfig scene)
+{
+  auto catalog = std::make_shared<PluginCatalog>();
+  addShippedPlugins(*catalog);
+  lockstep::LockstepHostOptions options;
+  options.store = std::make_shared<SqliteExperienceStore>(":memory:");
+  std::vector<std::string> robot;
+  options.robot_report = [&](const std::string& line) { robot.push_back(line); };
+  lockstep::LockstepHost host(scene, catalog, options);
+  sim::Simulator& sim = host.simulator();
+  Tree tree = host.loadTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/" + task + "_" + variant + ".xml");
+  EStopRun out;
+  out.peak_effort_nm.assign(6, 0.0);
+  NodeStatus status = NodeStatus::RUNNING;
+  while (status == NodeStatus::RUNNING && sim.now() < 60.0)
+  {
+    status = host.step(tree);
+    const auto& effort = sim.reading().effort_nm;
+    for (size_t j = 0; j < 6; ++j)
+      out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
+  }
+  out.status = status;
+  out.simulated_s = sim.now();
+  const TaskReport& r = *host.runtime().report(task);
+  for (const auto& a : r.attempts)
+    out.attempts.push_back(a.record.strategy + ": " + toStr(a.record.outcome) + " " + a.record.reason);
+  out.counted_attempts = r.counted_attempts;
+  out.max_effort_ratio = r.max_effort_ratio;
+  out.latched_at_end = sim.estop("estop").isLatched();
+  out.latch_count = sim.estop("estop").latchCount();
+  out.damage_events = sim.damageEvents();
+  for (const auto& a : out.attempts)
+    out.story += "attempt: " + a + "\n";
+  for (const auto& line : robot)
+    out.story += "robot: " + line + "\n";
+  for (const auto& e : sim.events())
+    out.story += "sim " + std::to_string(e.time_s) + ": " + e.type + " " + e.text + "\n";
+  return out;
+}
+
+sim::SceneConfig defaultScene(const std::string& task)
+{
+  return sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/" + task + ".yaml");
+}
+
+std::string efforts(const EStopRun& run)
+{
+  std::string s;
+  for (size_t j = 0; j < run.peak_effort_nm.size(); ++j)
+    s += (s.empty() ? "" : ", ") + std::string("joint") + std::to_string(j + 1) + " " +
+         formatRounded(run.peak_effort_nm[j], 3);
+  return s + " N·m";
+}
+
+void expectPressed(const EStopRun& run)
+{
+  ASSERT_EQ(run.status, NodeStatus::SUCCESS) << run.story;
+  EXPECT_TRUE(run.latched_at_end) << run.story;
+  EXPECT_EQ(run.latch_count, 1) << run.story;
+  EXPECT_EQ(run.damage_events, 0) << run.story;
+  ASSERT_FALSE(run.attempts.empty());
+  EXPECT_THAT(run.attempts.back(), HasSubstr("task_complete")) << run.story;
+  EXPECT_THAT(run.attempts.back(), HasSubstr("latched down")) << run.story;
+  // The standard limits held all along (15 N·m, joint2 30 N·m).
+  EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
+  std::cout << "peak efforts: " << efforts(run) << "; " << run.simulated_s << " s simulated\n";
+}
+
+void expectReleased(const EStopRun& run)
+{
+  ASSERT_EQ(run.status, NodeStatus::SUCCESS) << run.story;
+  EXPECT_FALSE(run.latched_at_end) << run.story;
+  EXPECT_EQ(run.latch_count, 0) << "released without latching it again: " << run.story;
+  EXPECT_EQ(run.damage_events, 0) << run.story;
+  ASSERT_FALSE(run.attempts.empty());
+  EXPECT_THAT(run.attempts.back(), HasSubstr("task_complete")) << run.story;
+  EXPECT_THAT(run.attempts.back(), HasSubstr("released")) << run.story;
+  EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
+  std::cout << "peak efforts: " << efforts(run) << "; " << run.simulated_s << " s simulated\n";
+}
+}  // namespace
+
+TEST(LockstepEStop, PressAdaptiveLatchesTheButton)
+{
+  const sim::SceneConfig scene = defaultScene("estop_press");
+  ASSERT_FALSE(scene.estops.at(0).latched);
+  expectPressed(runTask("estop_press", "adaptive", scene));
+}
+
+TEST(LockstepEStop, PressBaselineLatchesTheButton)
+{
+  expectPressed(runTask("estop_press", "baseline", defaultScene("estop_press")));
+}
+
+TEST(LockstepEStop, ReleaseAdaptiveReleasesTheButton)
+{
+  const sim::SceneConfig scene = defaultScene("estop_release");
+  ASSERT_TRUE(scene.estops.at(0).latched) << "estop_release starts latched";
+  expectReleased(runTask("estop_release", "adaptive", scene));
+}
+
+TEST(LockstepEStop, ReleaseBaselineReleasesTheButton)
+{
+  expectReleased(runTask("estop_release", "baseline", defaultScene("estop_release")));
+}
+
+TEST(LockstepEStop, ASeedGivesTheSameResultTwice)
+{
+  for (const std::string task : { "estop_press", "estop_release" })
+  {
+    sim::SceneConfig scene = defaultScene(task);
+    scene.seed = 7;
+    const EStopRun a = runTask(task, "adaptive", scene);
+    const EStopRun b = runTask(task, "adaptive", scene);
+    EXPECT_EQ(a.status, b.status) << task;
+    EXPECT_EQ(a.attempts, b.attempts) << task;
+    EXPECT_EQ(a.simulated_s, b.simulated_s) << task;
+    EXPECT_EQ(a.peak_effort_nm, b.peak_effort_nm) << task;
+    EXPECT_EQ(a.latched_at_end, b.latched_at_end) << task;
+  }
+}
