@@ -16,6 +16,24 @@ NodeStatus PressNode::fail(const std::string& why)
   return NodeStatus::FAILURE;
 }
 
+Eigen::Isometry3d PressNode::uprightAtTop(const Eigen::Isometry3d& device_pose_base)
+{
+  // The tool on the button's axis pointing into it. A round head pushes the same at any roll
+  // about the axis: take the one with the tool's z (the wrist camera's side) as far up as the
+  // axis allows, the arm's natural wrist roll, so the joint limits leave the pose reachable.
+  const Eigen::Vector3d approach = -device_pose_base.linear().col(2);
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(approach) * approach;
+  if (up.norm() < 1e-6)  // a button facing straight up or down: any roll
+    up = approach.unitOrthogonal();
+  up.normalize();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = approach;
+  pose.linear().col(1) = up.cross(approach);
+  pose.linear().col(2) = up;
+  pose.translation() = device_pose_base.translation();
+  return pose;
+}
+
 NodeStatus PressNode::onStart()
 {
   if (const std::string refusal = owner_->gripper().command(true, owner_->gripEffortNm()); !refusal.empty())
@@ -99,9 +117,7 @@ NodeStatus PressNode::onRunning()
       if (seen.quality < owner_->minPerceptionQuality())
         return fail(owner_->device() + " was found with quality " + std::to_string(seen.quality) + ", below the " +
                     std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
-      // The tool on the button's axis pointing into it (a round head: any roll about the axis
-      // pushes the same; the device's x keeps the jaws as perception saw the tag).
-      const Eigen::Isometry3d at_top = motion_requests::headOnGraspPose(seen.pose_base, 0.0);
+      const Eigen::Isometry3d at_top = uprightAtTop(seen.pose_base);
       press_ = motion_requests::backedOff(at_top, -owner_->maxPushM());
       pre_press_ = motion_requests::preGraspPose(at_top, owner_->approachOffsetM());
       MotionPlanRequest request;

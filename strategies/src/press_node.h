@@ -14,8 +14,9 @@ namespace adaptive_bt::strategies
 class ButtonPressStrategy;
 
 /// Closes the jaws into a pusher, perceives the button, plans and moves to the pre-press pose
-/// on its axis, pushes in a straight line to the press depth and retracts in a straight line
-/// to the pre-press pose (ButtonPressStrategy has the parameters). SUCCESS when back at the
+/// on its axis, pushes in a straight line until the measured stroke reaches the press stroke (at
+/// most the planned maximum push) and retracts in a straight line to the pre-press pose
+/// (ButtonPressStrategy has the parameters). SUCCESS when back at the
 /// pre-press pose; FAILURE with a noted reason when the button is not found well enough, a
 /// plan fails, or a motion does not arrive (e.g. the arm stopped by an overload).
 class PressNode : public StatefulActionNode
@@ -43,6 +44,8 @@ private:
   };
 
   NodeStatus fail(const std::string& why);
+  /// The tool at the head's top, pointing into the button, upright.
+  static Eigen::Isometry3d uprightAtTop(const Eigen::Isometry3d& device_pose_base);
   /// Plans a straight tool motion to `pose`; the next phase is `planning`.
   NodeStatus requestStraight(const Eigen::Isometry3d& pose, double speed_m_s, Phase planning, const std::string& what);
   /// Polls the plan of `what`; when it is there, starts it and moves to phase `moving`.

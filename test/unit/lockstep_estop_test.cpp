@@ -13,6 +13,7 @@
 #include "adaptive_bt/adaptive_runtime.h"
 #include "adaptive_bt/experience/sqlite_experience_store.h"
 #include "adaptive_bt/lockstep/lockstep_host.h"
+#include "adaptive_bt/proprioception/button_stroke_tracker.h"
 #include "adaptive_bt/shipped_plugins.h"
 #include "adaptive_bt/sim/scene.h"
 
@@ -46,6 +47,10 @@ EStopRun runTask(const std::string& task, const std::string& variant, sim::Scene
   options.robot_report = [&](const std::string& line) { robot.push_back(line); };
   lockstep::LockstepHost host(scene, catalog, options);
   sim::Simulator& sim = host.simulator();
+  // The Setup, Exit and Recovery use the generic robot actions, as under the ROS executor,
+  // which always loads them.
+  std::shared_ptr<NodeLibrary> actions = createShippedNodeLibrary("adaptive_bt/RobotActionsLibrary");
+  actions->registerNodes(host.factory(), "adaptive_bt/RobotActionsLibrary", host.resources());
   Tree tree = host.loadTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/" + task + "_" + variant + ".xml");
   EStopRun out;
   out.peak_effort_nm.assign(6, 0.0);
@@ -56,6 +61,16 @@ EStopRun runTask(const std::string& task, const std::string& variant, sim::Scene
     const auto& effort = sim.reading().effort_nm;
     for (size_t j = 0; j < 6; ++j)
       out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
+    if (std::getenv("ESTOP_TRACE") && int(sim.now() / 0.002) % 50 == 0)
+    {
+      std::string line = "t " + formatRounded(sim.now(), 4) + " stroke " + formatRounded(sim.estop("estop").stroke() * 1000, 3) + " q";
+      for (int j = 0; j < 6; ++j)
+        line += " " + formatRounded(sim.reading().position_rad[j], 3);
+      line += " effort";
+      for (int j = 0; j < 6; ++j)
+        line += " " + formatRounded(effort[j], 3);
+      std::cout << line << "\n";
+    }
   }
   out.status = status;
   out.simulated_s = sim.now();
@@ -156,4 +171,28 @@ TEST(LockstepEStop, ASeedGivesTheSameResultTwice)
     EXPECT_EQ(a.peak_effort_nm, b.peak_effort_nm) << task;
     EXPECT_EQ(a.latched_at_end, b.latched_at_end) << task;
   }
+}
+
+TEST(ButtonStrokeTracker, BelievesALatchAndAReleaseOnlyPastItsMeasurementMargin)
+{
+  proprioception::ButtonGeometry g;  // cap at the origin, +z out, latch 5.5 mm, reset 60°
+  g.latch_margin_m = 0.001;
+  g.reset_margin_rad = 0.02;
+  proprioception::ButtonStrokeTracker button(g, false);
+  auto toolAt = [](double z_m, double twist_rad)
+  {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(0.0, 0.0, z_m);
+    t.linear() = Eigen::AngleAxisd(twist_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return t;
+  };
+  button.update(toolAt(-0.0060, 0.0), false);
+  EXPECT_FALSE(button.latched()) << "6.0 mm is within the margin of the 5.5 mm latch";
+  button.update(toolAt(-0.0066, 0.0), false);
+  EXPECT_TRUE(button.latched());
+  button.update(toolAt(-0.0055, 0.0), true);
+  button.update(toolAt(-0.0055, g.reset_angle_rad + 0.01), true);
+  EXPECT_TRUE(button.latched()) << "0.01 rad past the reset angle is within the margin";
+  button.update(toolAt(-0.0055, g.reset_angle_rad + 0.03), true);
+  EXPECT_FALSE(button.latched());
 }

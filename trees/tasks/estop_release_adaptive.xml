@@ -42,7 +42,7 @@
 
   <!-- The wrist camera 0.35 m in front of the e-stop's head, looking along its axis. -->
   <BehaviorTree ID="ViewEStop">
-    <adaptive_bt.MoveArmToJoints positions="0;0.4246;-0.0907;-0.3337;0;0" duration_s="3.0"/>
+    <adaptive_bt.MoveArmToJoints positions="0;0.6250;-0.9397;0.3146;0;0" duration_s="3.0"/>
   </BehaviorTree>
 
   <BehaviorTree ID="LetGoAndView">

@@ -27,6 +27,12 @@ SimDeviceStateSource::SimDeviceStateSource(std::shared_ptr<sim::Simulator> sim, 
       g.head_radius_m = e.params.head_dia_m / 2.0;
       g.latch_at_m = e.params.latch_at_m;
       g.reset_angle_rad = e.params.reset_angle_rad;
+      // The tool's position and roll from the measured joints are off by the joints' noise
+      // (0.1 mrad a joint in the shipped scenes: about 0.1 mm and 0.25 mrad at the tool). The
+      // robot believes a latch 1 mm past the latch depth and a release 0.02 rad past the reset
+      // angle, several times that error, so the head it believes latched (released) is.
+      g.latch_margin_m = 0.001;
+      g.reset_margin_rad = 0.02;
       button_ = std::make_unique<proprioception::ButtonStrokeTracker>(g, e.latched);
     }
   }

@@ -15,6 +15,12 @@ struct ButtonGeometry
   double head_radius_m = 0.02;
   double latch_at_m = 0.0055;       ///< the head latches down at this stroke
   double reset_angle_rad = 1.0472;  ///< a latched head twisted this far releases
+  /// How far past the latch depth (the reset angle) the measurement must go before the robot
+  /// believes the latch (the release): the measurement's own error, so that a latch believed is
+  /// one that happened. With none, a reading a hair past the depth from joint noise alone
+  /// "latched" a head that was still short of it, and a task condition ended the push there.
+  double latch_margin_m = 0.0;
+  double reset_margin_rad = 0.0;
 };
 
 /// The button's stroke and latch measured the way the robot can: from the tool's position
@@ -43,7 +49,7 @@ public:
     const double radial_m = (d - along_m * g_.axis_out_base).norm();
     const bool at_head = radial_m < g_.head_radius_m;
     const double pressed_m = at_head && along_m < 0.0 ? -along_m : 0.0;
-    if (pressed_m >= g_.latch_at_m)
+    if (pressed_m >= g_.latch_at_m + g_.latch_margin_m)
       latched_ = true;
     const Eigen::Quaterniond tool(tool_base.linear());
     if (holding && at_head && holding_)
@@ -56,7 +62,7 @@ public:
       twist_rad_ = 0.0;
     holding_ = holding && at_head;
     last_tool_ = tool;
-    if (latched_ && twist_rad_ >= g_.reset_angle_rad)
+    if (latched_ && twist_rad_ >= g_.reset_angle_rad + g_.reset_margin_rad)
     {
       latched_ = false;
       twist_rad_ = 0.0;
