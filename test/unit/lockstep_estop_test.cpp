@@ -88,6 +88,8 @@ EStopRun runTask(const std::string& task, const std::string& variant, sim::Scene
     out.story += "robot: " + line + "\n";
   for (const auto& e : sim.events())
     out.story += "sim " + std::to_string(e.time_s) + ": " + e.type + " " + e.text + "\n";
+  if (std::getenv("ESTOP_STORY"))
+    std::cout << out.story;
   return out;
 }
 
