@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <iostream>
 
 #include "adaptive_bt/adaptive_runtime.h"
@@ -34,10 +35,11 @@ struct EStopRun
   int damage_events = 0;
   std::vector<double> peak_effort_nm;  ///< per joint, |effort| over the whole run
   double max_effort_ratio = 0.0;       ///< the report's largest effort / safe limit
+  double max_true_stroke_m = 0.0;      ///< the simulator's own stroke, its largest
   std::string story;                   ///< everything, for a failing assertion
 };
 
-EStopRun runTask(const std::string& task, const std::string& variant, sim::SceneConfig scene)
+EStopRun runTree(const std::string& tree_path, const std::string& task, sim::SceneConfig scene)
 {
   auto catalog = std::make_shared<PluginCatalog>();
   addShippedPlugins(*catalog);
@@ -51,13 +53,15 @@ EStopRun runTask(const std::string& task, const std::string& variant, sim::Scene
   // which always loads them.
   std::shared_ptr<NodeLibrary> actions = createShippedNodeLibrary("adaptive_bt/RobotActionsLibrary");
   actions->registerNodes(host.factory(), "adaptive_bt/RobotActionsLibrary", host.resources());
-  Tree tree = host.loadTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/" + task + "_" + variant + ".xml");
+  Tree tree = host.loadTree(tree_path);
   EStopRun out;
   out.peak_effort_nm.assign(6, 0.0);
+  const sim::EStop& button = sim.estop("estop");
   NodeStatus status = NodeStatus::RUNNING;
   while (status == NodeStatus::RUNNING && sim.now() < 60.0)
   {
     status = host.step(tree);
+    out.max_true_stroke_m = std::max(out.max_true_stroke_m, button.stroke());
     const auto& effort = sim.reading().effort_nm;
     for (size_t j = 0; j < 6; ++j)
       out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
@@ -91,6 +95,11 @@ EStopRun runTask(const std::string& task, const std::string& variant, sim::Scene
   if (std::getenv("ESTOP_STORY"))
     std::cout << out.story;
   return out;
+}
+
+EStopRun runTask(const std::string& task, const std::string& variant, sim::SceneConfig scene)
+{
+  return runTree(std::string(ABT_SOURCE_DIR) + "/trees/tasks/" + task + "_" + variant + ".xml", task, scene);
 }
 
 sim::SceneConfig defaultScene(const std::string& task)
@@ -173,6 +182,39 @@ TEST(LockstepEStop, ASeedGivesTheSameResultTwice)
     EXPECT_EQ(a.peak_effort_nm, b.peak_effort_nm) << task;
     EXPECT_EQ(a.latched_at_end, b.latched_at_end) << task;
   }
+}
+
+TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
+{
+  // estop_press_adaptive.xml's strategy without the task condition that ends the push at the
+  // latch: the push must end itself at its measured stroke (7.75 mm), short of the 10 mm end
+  // stop, although its plan goes 25 mm deep, and retract. (A task without task conditions is
+  // complete when its strategy succeeds.)
+  const std::string tree = testing::TempDir() + "/estop_push_alone.xml";
+  {
+    std::ofstream f(tree);
+    f << R"(<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">
+      <AdaptiveTask name="estop_press" max_attempts="1">
+        <Selector name="selector" type="adaptive_bt/FixedOrderSelector"/>
+        <Estimator name="button" type="adaptive_bt/ButtonStateEstimator" mode="press"/>
+        <Strategy name="push" type="adaptive_bt/ButtonPressStrategy" device="estop" press_stroke_m="0.00775"
+                  max_push_m="0.025" joints="joint1;joint2;joint3;joint4;joint5;joint6"
+                  effort_limits_nm="15;30;15;15;15;15"/>
+        <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition"/>
+        <Setup><adaptive_bt.MoveArmToJoints positions="0;0.6250;-0.9397;0.3146;0;0" duration_s="3.0"/></Setup>
+      </AdaptiveTask></BehaviorTree></root>)";
+  }
+  const EStopRun run = runTree(tree, "estop_press", defaultScene("estop_press"));
+  ASSERT_EQ(run.status, NodeStatus::SUCCESS) << run.story;
+  EXPECT_TRUE(run.latched_at_end) << run.story;
+  EXPECT_EQ(run.damage_events, 0) << run.story;
+  const sim::EStopParams datasheet = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/estop_press.yaml")
+                                         .estops.at(0)
+                                         .params;
+  EXPECT_GT(run.max_true_stroke_m, 0.0075) << run.story;
+  EXPECT_LT(run.max_true_stroke_m, datasheet.stop_at_m - 0.001) << run.story;
+  EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
+  std::cout << "deepest stroke " << run.max_true_stroke_m * 1000 << " mm; peak efforts: " << efforts(run) << "\n";
 }
 
 TEST(ButtonStrokeTracker, BelievesALatchAndAReleaseOnlyPastItsMeasurementMargin)
