@@ -4,6 +4,7 @@
 
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/joint_twist_strategy.h"
+#include "perception_poll.h"
 
 namespace adaptive_bt::strategies
 {
@@ -88,20 +89,12 @@ NodeStatus HeadOnGraspNode::onRunning()
       return NodeStatus::RUNNING;
     }
     case Phase::PERCEIVING:
-      switch (perception.state())
-      {
-        case DevicePerception::State::PENDING:
-        case DevicePerception::State::IDLE:
-          return NodeStatus::RUNNING;
-        case DevicePerception::State::SUCCEEDED:
-          break;
-        default:
-          return fail(owner_->device() + " was not found: " + perception.result().message);
-      }
+    {
+      std::string why;
+      const NodeStatus seen = pollPerception(perception, owner_->device(), owner_->minPerceptionQuality(), why);
+      if (seen != NodeStatus::SUCCESS)
+        return seen == NodeStatus::FAILURE ? fail(why) : seen;
       observation_ = perception.result();
-      if (observation_.quality < owner_->minPerceptionQuality())
-        return fail(owner_->device() + " was found with quality " + std::to_string(observation_.quality) +
-                    ", below the " + std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
       if (owner_->roundHead())
         observation_.handle_angle_rad = 0.0;  // a round head is gripped the same at any angle
       else if (!(observation_.handle_symmetry_rad > 0.0))
@@ -112,6 +105,7 @@ NodeStatus HeadOnGraspNode::onRunning()
       planning_ = 0;
       plan_failures_.clear();
       return requestApproachPlan();
+    }
     case Phase::PLANNING_APPROACH:
     {
       const MotionPlanner::State state = planner.state();

@@ -2,6 +2,7 @@
 
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/button_press_strategy.h"
+#include "perception_poll.h"
 
 namespace adaptive_bt::strategies
 {
@@ -103,20 +104,11 @@ NodeStatus PressNode::onRunning()
     }
     case Phase::PERCEIVING:
     {
-      switch (perception.state())
-      {
-        case DevicePerception::State::PENDING:
-        case DevicePerception::State::IDLE:
-          return NodeStatus::RUNNING;
-        case DevicePerception::State::SUCCEEDED:
-          break;
-        default:
-          return fail(owner_->device() + " was not found: " + perception.result().message);
-      }
+      std::string why;
+      const NodeStatus seen_status = pollPerception(perception, owner_->device(), owner_->minPerceptionQuality(), why);
+      if (seen_status != NodeStatus::SUCCESS)
+        return seen_status == NodeStatus::FAILURE ? fail(why) : seen_status;
       const DeviceObservation& seen = perception.result();
-      if (seen.quality < owner_->minPerceptionQuality())
-        return fail(owner_->device() + " was found with quality " + std::to_string(seen.quality) + ", below the " +
-                    std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
       const Eigen::Isometry3d at_top = uprightAtTop(seen.pose_base);
       press_ = motion_requests::backedOff(at_top, -owner_->maxPushM());
       pre_press_ = motion_requests::preGraspPose(at_top, owner_->approachOffsetM());
@@ -124,7 +116,7 @@ NodeStatus PressNode::onRunning()
       request.kind = MotionPlanRequest::Kind::TO_TOOL_POSE;
       request.goal_tool_pose = pre_press_;
       request.speed_factor = owner_->approachSpeedFactor();
-      const std::string why = owner_->planner().request(request);
+      why = owner_->planner().request(request);
       if (!why.empty())
         return fail("cannot plan the approach to " + owner_->device() + ": " + why);
       phase_ = Phase::PLANNING_APPROACH;

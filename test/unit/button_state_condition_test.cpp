@@ -2,12 +2,12 @@
 // latch it was asked for, counts each reading once, and fails closed (not done, a sensor fault
 // with its reason) on a missing, stale or non-finite reading.
 
+#include "adaptive_bt/conditions/button_state_condition.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <limits>
-
-#include "adaptive_bt/conditions/button_state_condition.h"
 
 using namespace adaptive_bt;
 using ::testing::HasSubstr;

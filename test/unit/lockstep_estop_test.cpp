@@ -67,7 +67,8 @@ EStopRun runTree(const std::string& tree_path, const std::string& task, sim::Sce
       out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
     if (std::getenv("ESTOP_TRACE") && int(sim.now() / 0.002) % 50 == 0)
     {
-      std::string line = "t " + formatRounded(sim.now(), 4) + " stroke " + formatRounded(sim.estop("estop").stroke() * 1000, 3) + " q";
+      std::string line =
+          "t " + formatRounded(sim.now(), 4) + " stroke " + formatRounded(sim.estop("estop").stroke() * 1000, 3) + " q";
       for (int j = 0; j < 6; ++j)
         line += " " + formatRounded(sim.reading().position_rad[j], 3);
       line += " effort";
@@ -208,9 +209,8 @@ TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
   ASSERT_EQ(run.status, NodeStatus::SUCCESS) << run.story;
   EXPECT_TRUE(run.latched_at_end) << run.story;
   EXPECT_EQ(run.damage_events, 0) << run.story;
-  const sim::EStopParams datasheet = sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/estop_press.yaml")
-                                         .estops.at(0)
-                                         .params;
+  const sim::EStopParams datasheet =
+      sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/estop_press.yaml").estops.at(0).params;
   EXPECT_GT(run.max_true_stroke_m, 0.0075) << run.story;
   EXPECT_LT(run.max_true_stroke_m, datasheet.stop_at_m - 0.001) << run.story;
   EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;

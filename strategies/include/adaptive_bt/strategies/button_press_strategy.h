@@ -22,9 +22,9 @@ namespace adaptive_bt::strategies
 /// head's top as planned — more than the stroke, because the quadruped's base gives way under
 /// the push force (ARCHITECTURE: the base controller knows nothing of the arm), so the tool
 /// falls behind its plan — and retracts in a straight line to the pre-press pose at
-/// `retract_speed_m_s`. The push and the retract are planned with the device as allowed contact. An attempt that finishes without the
-/// task being done (the latch not measured) is a "strategy finished" re-attempt, not counted;
-/// each failure notes its reason (Strategy::noteFailure).
+/// `retract_speed_m_s`. The push and the retract are planned with the device as allowed contact. An attempt that
+/// finishes without the task being done (the latch not measured) is a "strategy finished" re-attempt, not counted; each
+/// failure notes its reason (Strategy::noteFailure).
 ///
 /// Needs ArmMotion, GripperControl, DevicePerception, MotionPlanner and DeviceStateSource (the
 /// button's measured stroke).
