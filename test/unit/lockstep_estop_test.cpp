@@ -33,10 +33,12 @@ struct EStopRun
   bool latched_at_end = false;
   int latch_count = 0;
   int damage_events = 0;
-  std::vector<double> peak_effort_nm;  ///< per joint, |effort| over the whole run
-  double max_effort_ratio = 0.0;       ///< the report's largest effort / safe limit
-  double max_true_stroke_m = 0.0;      ///< the simulator's own stroke, its largest
-  std::string story;                   ///< everything, for a failing assertion
+  std::vector<double> peak_effort_nm;        ///< per joint, |effort| over the whole run
+  double max_effort_ratio = 0.0;             ///< the report's largest effort / safe limit
+  double max_true_stroke_m = 0.0;            ///< the simulator's own stroke, its largest
+  std::vector<double> peak_pushing_nm;       ///< per joint, |effort| while pushing a head that started out
+  std::vector<double> effort_at_deepest_nm;  ///< per joint, signed, where the stroke was largest
+  std::string story;                         ///< everything, for a failing assertion
 };
 
 EStopRun runTree(const std::string& tree_path, const std::string& task, sim::SceneConfig scene)
@@ -57,12 +59,23 @@ EStopRun runTree(const std::string& tree_path, const std::string& task, sim::Sce
   EStopRun out;
   out.peak_effort_nm.assign(6, 0.0);
   const sim::EStop& button = sim.estop("estop");
+  const bool starts_latched = button.isLatched();
+  out.peak_pushing_nm.assign(6, 0.0);
   NodeStatus status = NodeStatus::RUNNING;
   while (status == NodeStatus::RUNNING && sim.now() < 60.0)
   {
     status = host.step(tree);
-    out.max_true_stroke_m = std::max(out.max_true_stroke_m, button.stroke());
     const auto& effort = sim.reading().effort_nm;
+    // The tool is pushing a head that started out: it is down, and below the latch once latched.
+    if (!starts_latched && button.stroke() > 0.0 &&
+        (!button.isLatched() || button.stroke() > button.params().latch_at_m + 1e-9))
+      for (size_t j = 0; j < 6; ++j)
+        out.peak_pushing_nm[j] = std::max(out.peak_pushing_nm[j], std::fabs(effort[Eigen::Index(j)]));
+    if (button.stroke() > out.max_true_stroke_m)
+    {
+      out.max_true_stroke_m = button.stroke();
+      out.effort_at_deepest_nm.assign(effort.data(), effort.data() + 6);
+    }
     for (size_t j = 0; j < 6; ++j)
       out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
     if (std::getenv("ESTOP_TRACE") && int(sim.now() / 0.002) % 50 == 0)
@@ -108,13 +121,18 @@ sim::SceneConfig defaultScene(const std::string& task)
   return sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/" + task + ".yaml");
 }
 
-std::string efforts(const EStopRun& run)
+std::string efforts(const std::vector<double>& effort_nm)
 {
   std::string s;
-  for (size_t j = 0; j < run.peak_effort_nm.size(); ++j)
-    s += (s.empty() ? "" : ", ") + std::string("joint") + std::to_string(j + 1) + " " +
-         formatRounded(run.peak_effort_nm[j], 3);
+  for (size_t j = 0; j < effort_nm.size(); ++j)
+    s += (s.empty() ? "" : ", ") + std::string("joint") + std::to_string(j + 1) + " " + formatRounded(effort_nm[j], 3);
   return s + " N·m";
+}
+
+std::string efforts(const EStopRun& run)
+{
+  return efforts(run.peak_effort_nm) + "; while pushed: " + efforts(run.peak_pushing_nm) + "; at the deepest stroke (" +
+         formatRounded(run.max_true_stroke_m * 1000, 3) + " mm): " + efforts(run.effort_at_deepest_nm);
 }
 
 void expectPressed(const EStopRun& run)
@@ -214,7 +232,7 @@ TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
   EXPECT_GT(run.max_true_stroke_m, 0.0075) << run.story;
   EXPECT_LT(run.max_true_stroke_m, datasheet.stop_at_m - 0.001) << run.story;
   EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
-  std::cout << "deepest stroke " << run.max_true_stroke_m * 1000 << " mm; peak efforts: " << efforts(run) << "\n";
+  std::cout << "peak efforts: " << efforts(run) << "\n";
 }
 
 TEST(ButtonStrokeTracker, BelievesALatchAndAReleaseOnlyPastItsMeasurementMargin)
