@@ -56,6 +56,9 @@
     <parameter name="max_abs_velocity_rad_s" type="std::vector&lt;double&gt;">largest |velocity| the sensor can report, one per joint or one for all (rad/s)</parameter>
     <parameter name="max_abs_effort_nm" type="std::vector&lt;double&gt;">largest |effort| the sensor can report, one per joint or one for all (N·m)</parameter>
   </class>
+  <class name="adaptive_bt/ButtonStateCondition" type="adaptive_bt::conditions::ButtonStateCondition" base_class_type="adaptive_bt::Condition">
+    <description>Task condition: a latching button (an e-stop) measured pressed (latched down) or released; not done while its state is missing or stale.</description>
+  </class>
 </library>
 <library path="lib/libadaptive_bt_strategies">
   <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
@@ -80,6 +83,9 @@
   </class>
   <class name="adaptive_bt/SideGraspTwistStrategy" type="adaptive_bt::strategies::SideGraspTwistStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Grasps a valve's handle from the side and turns it with the whole arm about the stem (the paper's high-torque strategy).</description>
+  </class>
+  <class name="adaptive_bt/ButtonPressStrategy" type="adaptive_bt::strategies::ButtonPressStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>Presses a push-lock button: perceives it, approaches on its axis, pushes a bounded stroke at a set speed, retracts.</description>
   </class>
 </library>
 <library path="lib/libadaptive_bt_test_leaves">

@@ -5,6 +5,7 @@
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/joint_twist_strategy.h"
 #include "grasp_owner.h"
+#include "perception_poll.h"
 
 namespace adaptive_bt::strategies
 {
@@ -93,27 +94,23 @@ NodeStatus HeadOnGraspNode::onRunning()
       return NodeStatus::RUNNING;
     }
     case Phase::PERCEIVING:
-      switch (perception.state())
-      {
-        case DevicePerception::State::PENDING:
-        case DevicePerception::State::IDLE:
-          return NodeStatus::RUNNING;
-        case DevicePerception::State::SUCCEEDED:
-          break;
-        default:
-          return fail(owner_->device() + " was not found: " + perception.result().message);
-      }
+    {
+      std::string why;
+      const NodeStatus seen = pollPerception(perception, owner_->device(), owner_->minPerceptionQuality(), why);
+      if (seen != NodeStatus::SUCCESS)
+        return seen == NodeStatus::FAILURE ? fail(why) : seen;
       observation_ = perception.result();
-      if (observation_.quality < owner_->minPerceptionQuality())
-        return fail(owner_->device() + " was found with quality " + std::to_string(observation_.quality) +
-                    ", below the " + std::to_string(owner_->minPerceptionQuality()) + " this strategy needs");
-      if (!(observation_.handle_symmetry_rad > 0.0))
+      if (owner_->roundHead())
+        observation_.handle_angle_rad = 0.0;  // a round head is gripped the same at any angle
+      else if (!(observation_.handle_symmetry_rad > 0.0))
         return fail(owner_->device() + "'s handle angle was not measured: " + observation_.message);
-      owner_->rememberObservation(observation_);
+      else
+        owner_->rememberObservation(observation_);
       candidates_ = { Candidate { 1.0, {}, -1.0 }, Candidate { -1.0, {}, -1.0 } };
       planning_ = 0;
       plan_failures_.clear();
       return requestApproachPlan();
+    }
     case Phase::PLANNING_APPROACH:
     {
       const MotionPlanner::State state = planner.state();
