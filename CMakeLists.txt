@@ -196,7 +196,8 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
           plugins/estimators/src/valve_rotation_estimator.cpp)
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
-    conditions/src/sensor_health_condition.cpp conditions/src/button_state_condition.cpp)
+    conditions/src/sensor_health_condition.cpp conditions/src/button_state_condition.cpp
+    conditions/src/valve_seated_condition.cpp conditions/src/task_goal_reached_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
   SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp
           strategies/src/side_grasp_twist_strategy.cpp strategies/src/grasp_owner.cpp

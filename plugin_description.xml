@@ -46,6 +46,12 @@
     <parameter name="samples" type="int" default="5">consecutive readings at or above the threshold (at least 1)</parameter>
     <parameter name="strategies" type="std::vector&lt;std::string&gt;">strategies during which it can succeed, e.g. &quot;high_torque&quot;; empty: any</parameter>
   </class>
+  <class name="adaptive_bt/ValveSeatedCondition" type="adaptive_bt::conditions::ValveSeatedCondition" base_class_type="adaptive_bt::Condition">
+    <description>Task condition: the valve is tight, from the steep rise of the joint efforts when a steady turn meets its seat.</description>
+  </class>
+  <class name="adaptive_bt/TaskGoalReachedCondition" type="adaptive_bt::conditions::TaskGoalReachedCondition" base_class_type="adaptive_bt::Condition">
+    <description>Task condition: the estimated task state has reached its goal (e.g. a valve loosened to the requested angle).</description>
+  </class>
   <class name="adaptive_bt/SensorHealthCondition" type="adaptive_bt::conditions::SensorHealthCondition" base_class_type="adaptive_bt::Condition">
     <description>Fail-safe: fires as a sensor fault when the joint state is missing, stale, not a number or out of the sensor's range.</description>
     <parameter name="joints" type="std::vector&lt;std::string&gt;">the joints to check, e.g. &quot;joint1;joint2&quot; (required)</parameter>

@@ -27,6 +27,9 @@ struct ConditionContext
   const Strategy* active_strategy = nullptr;  ///< the strategy running now (never null while one runs)
   double now_s = 0.0;                         ///< clock of the tree
   double attempt_elapsed_s = 0.0;
+  /// The task state estimated now (the task's estimator), or null when the task has none or its
+  /// estimate is unavailable this time.
+  const TaskState* task_state = nullptr;
 };
 
 struct ConditionResult

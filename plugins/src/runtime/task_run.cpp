@@ -371,6 +371,13 @@ bool TaskRun::check(const NamedCondition& c, double now_s)
   cc.active_strategy = current_strategy_;
   cc.now_s = now_s;
   cc.attempt_elapsed_s = now_s - attempt_start_s_;
+  TaskState state;
+  if (definition_->estimator)
+  {
+    state = estimate(now_s);
+    if (state.available)
+      cc.task_state = &state;
+  }
   const bool is_task = c.kind == ConditionKind::TASK;
   ConditionResult result;
   std::string error;
