@@ -20,10 +20,20 @@ NodeStatus HeadOnGraspNode::onStart()
   // switch from the side grasp) and grasp head-on.
   if (!owner_->hasSetup() || (owner_->gripper().isGrasping() && !holdsOthersGrasp(owner_->gripper(), owner_)))
     return NodeStatus::SUCCESS;
+  leaving_grasp_ = owner_->gripper().isGrasping();
   if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
     return fail("the gripper refused to open for the grasp: " + refusal);
   phase_ = Phase::OPENING;
   settle_.reset();
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus HeadOnGraspNode::startPerceiving()
+{
+  const std::string why = owner_->perception().request(owner_->device());
+  if (!why.empty())
+    return fail("cannot perceive " + owner_->device() + ": " + why);
+  phase_ = Phase::PERCEIVING;
   return NodeStatus::RUNNING;
 }
 
@@ -87,11 +97,43 @@ NodeStatus HeadOnGraspNode::onRunning()
       // Under ROS the open command reaches the jaws through a queue: still holding is not open.
       if (!settle_.settled(gripper.position()) || gripper.isGrasping())
         return NodeStatus::RUNNING;
-      const std::string why = perception.request(owner_->device());
+      // Let go of another strategy's grasp, the wrist camera is too close to see the device:
+      // from where it was last seen, step back to view it first.
+      const DeviceObservation& last = perception.result();
+      if (leaving_grasp_ && last.found && last.device == owner_->device())
+      {
+        MotionPlanRequest request = motion_requests::toToolPose(
+            motion_requests::viewPose(last.pose_base, owner_->viewDistanceM()), owner_->approachSpeedFactor());
+        request.allowed_contact = owner_->device();
+        const std::string why = planner.request(request);
+        if (!why.empty())
+          return fail("cannot plan the move to view " + owner_->device() + ": " + why);
+        phase_ = Phase::PLANNING_VIEW;
+        return NodeStatus::RUNNING;
+      }
+      return startPerceiving();
+    }
+    case Phase::PLANNING_VIEW:
+    {
+      const MotionPlanner::State state = planner.state();
+      if (state == MotionPlanner::State::PLANNING)
+        return NodeStatus::RUNNING;
+      if (state != MotionPlanner::State::SUCCEEDED || planner.result().positions.empty())
+        return fail("no path to view " + owner_->device() + ": " + planner.result().message);
+      const std::string why = arm.start(planner.result().positions, planner.result().times_from_start_s);
       if (!why.empty())
-        return fail("cannot perceive " + owner_->device() + ": " + why);
-      phase_ = Phase::PERCEIVING;
+        return fail("the arm refused the move to view " + owner_->device() + ": " + why);
+      phase_ = Phase::VIEWING;
       return NodeStatus::RUNNING;
+    }
+    case Phase::VIEWING:
+    {
+      const MotionStatus st = arm.status();
+      if (st.state == MotionStatus::State::RUNNING)
+        return NodeStatus::RUNNING;
+      if (st.state != MotionStatus::State::SUCCEEDED)
+        return fail("the move to view " + owner_->device() + " did not arrive: " + st.message);
+      return startPerceiving();
     }
     case Phase::PERCEIVING:
     {
@@ -192,6 +234,7 @@ void HeadOnGraspNode::onHalted()
     case Phase::PERCEIVING:
       owner_->perception().cancel();
       break;
+    case Phase::PLANNING_VIEW:
     case Phase::PLANNING_APPROACH:
     case Phase::PLANNING_GRASP:
       owner_->planner().cancel();

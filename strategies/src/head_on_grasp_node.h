@@ -38,6 +38,8 @@ private:
   enum class Phase
   {
     OPENING,
+    PLANNING_VIEW,
+    VIEWING,
     PERCEIVING,
     PLANNING_APPROACH,
     APPROACHING,
@@ -53,6 +55,7 @@ private:
   };
 
   NodeStatus fail(const std::string& why);
+  NodeStatus startPerceiving();
   NodeStatus requestApproachPlan();
   NodeStatus startBestApproach();
   Eigen::Isometry3d graspPose(double bar_sign) const;
@@ -64,6 +67,7 @@ private:
   size_t planning_ = 0;  ///< index into candidates_ being planned
   std::string plan_failures_;
   GripperSettle settle_;
+  bool leaving_grasp_ = false;  ///< this attempt let go of another strategy's grasp first
 };
 
 }  // namespace adaptive_bt::strategies

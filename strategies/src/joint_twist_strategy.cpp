@@ -234,6 +234,9 @@ void JointTwistStrategy::onConfigure(const ParameterMap& params, const ResourceR
   approach_speed_factor_ = params.get<double>("approach_speed_factor", approach_speed_factor_);
   grasp_speed_m_s_ = params.get<double>("grasp_speed_m_s", grasp_speed_m_s_);
   min_perception_quality_ = params.get<double>("min_perception_quality", min_perception_quality_);
+  view_distance_m_ = params.get<double>("view_distance_m", view_distance_m_);
+  if (!(view_distance_m_ > 0.0))
+    throw RuntimeError(describe() + ": view_distance_m is " + std::to_string(view_distance_m_) + "; expected > 0");
   handle_symmetry_rad_ = params.get<double>("handle_symmetry_rad", handle_symmetry_rad_);
   const std::string handle = params.get<std::string>("handle", "bar");
   if (handle != "bar" && handle != "round")

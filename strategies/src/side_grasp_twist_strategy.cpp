@@ -76,9 +76,7 @@ protected:
         if (!last.found || last.device != owner_->device())
           return startPerceiving();
         MotionPlanRequest request = motion_requests::toToolPose(
-            motion_requests::preGraspPose(motion_requests::headOnGraspPose(last.pose_base, M_PI),
-                                          owner_->viewDistanceM()),
-            owner_->approachSpeedFactor());
+            motion_requests::viewPose(last.pose_base, owner_->viewDistanceM()), owner_->approachSpeedFactor());
         request.allowed_contact = owner_->device();
         const std::string why = planner.request(request);
         if (!why.empty())

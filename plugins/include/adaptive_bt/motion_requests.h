@@ -36,6 +36,16 @@ inline Eigen::Isometry3d headOnGraspPose(const Eigen::Isometry3d& device_pose_ba
   return pose;
 }
 
+/// Where the wrist camera sees a device again after the tool held it (too close to see it): the
+/// tool on the device's axis, `distance_m` in front of it, pointing at it, its y along the
+/// device's −x (upright for a device whose +x is the robot's right).
+inline Eigen::Isometry3d viewPose(const Eigen::Isometry3d& device_pose_base, double distance_m)
+{
+  Eigen::Isometry3d pose = headOnGraspPose(device_pose_base, M_PI);
+  pose.translation() -= distance_m * pose.linear().col(0);
+  return pose;
+}
+
 /// The tool holding the handle `radius_m` out from the hub along it (a T-bar's end, a
 /// handwheel's rim), approaching along the device's −z, its jaws across the bar.
 inline Eigen::Isometry3d sideGraspPose(const Eigen::Isometry3d& device_pose_base, double handle_angle_rad,

@@ -45,6 +45,8 @@ namespace adaptive_bt::strategies
 ///                                hold during the approach too)
 ///   grasp_speed_m_s: 0.03   the straight move onto the hub
 ///   min_perception_quality: 0.2
+///   view_distance_m: 0.25   letting go of another strategy's grasp, the tool first steps back to
+///                           this far in front of the hub, along the stem, to perceive
 ///   handle_symmetry_rad: 3.14159  until perception has measured it
 ///   handle: bar             bar: perception must measure the handle's angle (a T-bar);
 ///                           round: the jaws grip the head at any angle (an e-stop's), so
@@ -77,6 +79,7 @@ public:
   double approachSpeedFactor() const { return approach_speed_factor_; }
   double graspSpeedMS() const { return grasp_speed_m_s_; }
   double minPerceptionQuality() const { return min_perception_quality_; }
+  double viewDistanceM() const { return view_distance_m_; }
   /// The last perception of the device (its handle's symmetry sets the regrasp's turn).
   void rememberObservation(const DeviceObservation& observation)
   {
@@ -104,6 +107,7 @@ private:
   double approach_speed_factor_ = 0.2;
   double grasp_speed_m_s_ = 0.03;
   double min_perception_quality_ = 0.2;
+  double view_distance_m_ = 0.25;
   double handle_symmetry_rad_ = M_PI;
   bool round_head_ = false;
   double wind_speed_rad_s_ = 1.5;

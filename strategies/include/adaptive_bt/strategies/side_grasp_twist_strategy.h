@@ -19,13 +19,12 @@ namespace adaptive_bt::strategies
 ///
 /// Each attempt: unless the gripper holds a side grasp this strategy made and the arm can still
 /// turn it by `min_twist_rad`, let go (a grasp of another strategy, or no room left: the
-/// regrasp), step back to view the device where it was last perceived, perceive the handle, plan an approach to each place the handle can be held (both
-/// ends of a T-bar; `rim_candidates` places round a rim), the straight grasp and the turn from
-/// there, and take the place that allows the longest turn; approach, grasp, close. Then turn the
-/// handle about the stem by up to `twist_rad` (a Cartesian plan, `twist_rad` halved down to
-/// `min_twist_rad` until the arm can follow it), at `twist_speed_rad_s`. Finishing the turn before
-/// the task is done is a "strategy finished" re-attempt (not counted). Every failure notes its
-/// reason (Strategy::noteFailure).
+/// regrasp), step back to view the device where it was last perceived, perceive the handle, plan an approach to each
+/// place the handle can be held (both ends of a T-bar; `rim_candidates` places round a rim), the straight grasp and the
+/// turn from there, and take the place that allows the longest turn; approach, grasp, close. Then turn the handle about
+/// the stem by up to `twist_rad` (a Cartesian plan, `twist_rad` halved down to `min_twist_rad` until the arm can follow
+/// it), at `twist_speed_rad_s`. Finishing the turn before the task is done is a "strategy finished" re-attempt (not
+/// counted). Every failure notes its reason (Strategy::noteFailure).
 ///
 /// Needs ArmMotion, GripperControl, DevicePerception and MotionPlanner.
 /// \code
