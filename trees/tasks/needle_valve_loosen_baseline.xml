@@ -32,4 +32,86 @@
       <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition" stale_after_s="0.25"/>
     </AdaptiveTask>
   </BehaviorTree>
+
+  <TreeNodesModel>
+    <Control ID="AdaptiveTask">
+      <input_port name="max_attempts" type="int" default="5">counted attempts allowed</input_port>
+      <input_port name="max_total_attempts" type="int">all attempts, counted or not (a guard against endless regrasps); default 20 × max_attempts</input_port>
+      <input_port name="state_window" type="std::string" default="0;0">s_L;s_U: the selector's window s_L &lt;= s' - s &lt;= s_U, in task-state units</input_port>
+      <input_port name="state_bin_width" type="double" default="0.05">resolution of the recorded effort summaries, in task-state units</input_port>
+      <input_port name="sensor_timeout_s" type="double" default="2">how long the next attempt waits after a sensor fault before the task fails (s)</input_port>
+      <input_port name="selector" type="std::string">name of a selector made earlier, instead of a &lt;Selector&gt; child</input_port>
+      <input_port name="estimator" type="std::string">name of an estimator made earlier, instead of an &lt;Estimator&gt; child</input_port>
+    </Control>
+    <Action ID="Estimator">
+      <input_port name="type" type="std::string">lookup name of the estimator's class (e.g. adaptive_bt/ValveRotationEstimator); absent: the instance of that name made earlier (by the host or another element)</input_port>
+      <input_port name="mode" type="std::string">adaptive_bt/ButtonStateEstimator: press (done when latched) or release (done when released) (default press) | adaptive_bt/ValveRotationEstimator: tighten (state: rotation left to closed) or loosen (state: rotation turned open) (default tighten)</input_port>
+      <input_port name="pre_snapshot" type="std::string">adaptive_bt/ObjectWeightEstimator: name of the effort snapshot taken before lifting (default pre_lift)</input_port>
+      <input_port name="post_snapshot" type="std::string">adaptive_bt/ObjectWeightEstimator: name of the effort snapshot taken after lifting (default post_lift)</input_port>
+      <input_port name="default_rotation_rad" type="double">adaptive_bt/ValveRotationEstimator: tighten: the state (rotation left to closed) while the required rotation is unknown (rad, positive) (default 12.6)</input_port>
+      <input_port name="target_rotation_rad" type="double">adaptive_bt/ValveRotationEstimator: loosen: the requested angle open, the goal (rad, positive) (default 3.14)</input_port>
+    </Action>
+    <Action ID="Selector">
+      <input_port name="type" type="std::string">lookup name of the selector's class (e.g. adaptive_bt/CostMinimizingSelector); absent: the instance of that name made earlier (by the host or another element)</input_port>
+      <input_port name="speed_alphas" type="std::vector&lt;double&gt;">adaptive_bt/CostMinimizingSelector: α_i &gt;= 0, in the order of the estimator's effort changes: a continuous strategy gets a = clamp(max(a_L, 1 − Σ α_i |ΔT_i|)) (the appendix's a_H(s)); empty: a = 1 clamped to its range</input_port>
+      <input_port name="order" type="std::vector&lt;std::string&gt;">adaptive_bt/FixedOrderSelector: strategy names in the order they are tried, e.g. &quot;low_torque;high_torque&quot;; empty: the order of the &lt;Strategy&gt; elements</input_port>
+    </Action>
+    <Action ID="Strategy">
+      <input_port name="type" type="std::string">lookup name of the strategy's class (e.g. adaptive_bt/JointTwistStrategy); absent: the instance of that name made earlier (by the host or another element)</input_port>
+      <input_port name="joints" type="std::vector&lt;std::string&gt;">joints with a safe effort limit, e.g. &quot;joint2;joint6&quot; [every strategy]</input_port>
+      <input_port name="effort_limits_nm" type="std::vector&lt;double&gt;">safe effort limit of each of 'joints' (N·m), positive [every strategy]</input_port>
+      <input_port name="nominal_attempt_duration_s" type="double">the selector's duration of one attempt before any is recorded (s) (default 10) [every strategy]</input_port>
+      <input_port name="nominal_progress_per_attempt" type="double">the selector's task-state change of one attempt before any is recorded (default 1) [every strategy]</input_port>
+      <input_port name="nominal_overhead_s" type="double">approach, grasp and retract: what a switch to this strategy costs (s) (default 5) [every strategy]</input_port>
+      <input_port name="parameter_name" type="std::string">name of the parameter the selector chooses (default speed_factor) [every strategy]</input_port>
+      <input_port name="parameter_min" type="double">lower end of a continuous parameter (&gt; 0); absent: the parameter is fixed [every strategy]</input_port>
+      <input_port name="parameter_max" type="double">upper end of a continuous parameter (&gt;= parameter_min) (default 1) [every strategy]</input_port>
+      <input_port name="joint" type="std::string">adaptive_bt/JointTwistStrategy: the arm joint that twists, e.g. joint6 (required)</input_port>
+      <input_port name="direction" type="double">adaptive_bt/JointTwistStrategy: +1 or -1: the joint's direction of turning (default 1)</input_port>
+      <input_port name="twist_rad" type="double">adaptive_bt/JointTwistStrategy: angle turned per attempt (rad, positive) (default 0.5)</input_port>
+      <input_port name="speed_rad_s" type="double">adaptive_bt/JointTwistStrategy: joint speed while twisting (rad/s, positive) (default 0.5)</input_port>
+      <input_port name="wind_speed_rad_s" type="double">adaptive_bt/JointTwistStrategy: joint speed winding back during a regrasp (rad/s); default: speed_rad_s</input_port>
+      <input_port name="limit_margin_rad" type="double">adaptive_bt/JointTwistStrategy: distance kept from the joint's range limit; a regrasp comes first (rad, &gt;= 0) (default 0.1)</input_port>
+      <input_port name="grip_effort_nm" type="double">adaptive_bt/JointTwistStrategy: gripper effort closing on the handle (N·m, positive) (default 10)</input_port>
+      <input_port name="device" type="std::string">adaptive_bt/JointTwistStrategy: device to perceive and grasp (e.g. needle_valve); empty: no approach, the handle is held already</input_port>
+      <input_port name="approach_offset_m" type="double">adaptive_bt/JointTwistStrategy: distance in front of the handle where the approach ends (m, positive) (default 0.08)</input_port>
+      <input_port name="approach_speed_factor" type="double">adaptive_bt/JointTwistStrategy: speed factor of the planned approach (0, 1] (default 0.2)</input_port>
+      <input_port name="grasp_speed_m_s" type="double">adaptive_bt/JointTwistStrategy: speed of the straight grasp motion (m/s, positive) (default 0.03)</input_port>
+      <input_port name="min_perception_quality" type="double">adaptive_bt/JointTwistStrategy: lowest perception quality accepted [0, 1] (default 0.2)</input_port>
+      <input_port name="handle_symmetry_rad" type="double">adaptive_bt/JointTwistStrategy: the handle's rotational symmetry when perception does not give it (rad, positive) (default 3.14159)</input_port>
+      <input_port name="tree" type="std::string">adaptive_bt/SubtreeStrategy: ID of the &lt;BehaviorTree&gt; of the document that is the strategy (required)</input_port>
+    </Action>
+    <Condition ID="StrategyCondition">
+      <input_port name="type" type="std::string">lookup name of the condition's class (e.g. adaptive_bt/EffortLimitCondition); absent: the instance of that name made earlier (by the host or another element)</input_port>
+      <input_port name="reattempt" type="std::string">how a re-attempt after it fired is accounted: counted, regrasp, strategy_switch or not_counted (default: the class's own) [every condition]</input_port>
+      <input_port name="stale_after_s" type="double">adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
+      <input_port name="debounce_samples" type="int">adaptive_bt/EffortLimitCondition: consecutive readings over a limit before it fires (at least 1) (default 1)</input_port>
+      <input_port name="joint" type="std::string">adaptive_bt/EffortSignatureCondition: the joint whose effort shows the signature (required)</input_port>
+      <input_port name="threshold_nm" type="double">adaptive_bt/EffortSignatureCondition: |effort| at or above which a reading counts (N·m, positive; required)</input_port>
+      <input_port name="samples" type="int">adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
+      <input_port name="strategies" type="std::vector&lt;std::string&gt;">adaptive_bt/EffortSignatureCondition: strategies during which it can succeed, e.g. &quot;high_torque&quot;; empty: any</input_port>
+      <input_port name="joints" type="std::vector&lt;std::string&gt;">adaptive_bt/SensorHealthCondition: the joints to check, e.g. &quot;joint1;joint2&quot; (required)</input_port>
+      <input_port name="position_min_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: lowest position the sensor can report, one per joint or one for all (rad; with position_max_rad)</input_port>
+      <input_port name="position_max_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: highest position the sensor can report, one per joint or one for all (rad; with position_min_rad)</input_port>
+      <input_port name="position_margin_rad" type="double">adaptive_bt/SensorHealthCondition: how far beyond the position range a reading still counts as in range (rad, &gt;= 0) (default 0.05)</input_port>
+      <input_port name="max_abs_velocity_rad_s" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: largest |velocity| the sensor can report, one per joint or one for all (rad/s)</input_port>
+      <input_port name="max_abs_effort_nm" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: largest |effort| the sensor can report, one per joint or one for all (N·m)</input_port>
+    </Condition>
+    <Condition ID="TaskCondition">
+      <input_port name="type" type="std::string">lookup name of the condition's class (e.g. adaptive_bt/EffortLimitCondition); absent: the instance of that name made earlier (by the host or another element)</input_port>
+      <input_port name="reattempt" type="std::string">how a re-attempt after it fired is accounted: counted, regrasp, strategy_switch or not_counted (default: the class's own) [every condition]</input_port>
+      <input_port name="stale_after_s" type="double">adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
+      <input_port name="debounce_samples" type="int">adaptive_bt/EffortLimitCondition: consecutive readings over a limit before it fires (at least 1) (default 1)</input_port>
+      <input_port name="joint" type="std::string">adaptive_bt/EffortSignatureCondition: the joint whose effort shows the signature (required)</input_port>
+      <input_port name="threshold_nm" type="double">adaptive_bt/EffortSignatureCondition: |effort| at or above which a reading counts (N·m, positive; required)</input_port>
+      <input_port name="samples" type="int">adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
+      <input_port name="strategies" type="std::vector&lt;std::string&gt;">adaptive_bt/EffortSignatureCondition: strategies during which it can succeed, e.g. &quot;high_torque&quot;; empty: any</input_port>
+      <input_port name="joints" type="std::vector&lt;std::string&gt;">adaptive_bt/SensorHealthCondition: the joints to check, e.g. &quot;joint1;joint2&quot; (required)</input_port>
+      <input_port name="position_min_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: lowest position the sensor can report, one per joint or one for all (rad; with position_max_rad)</input_port>
+      <input_port name="position_max_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: highest position the sensor can report, one per joint or one for all (rad; with position_min_rad)</input_port>
+      <input_port name="position_margin_rad" type="double">adaptive_bt/SensorHealthCondition: how far beyond the position range a reading still counts as in range (rad, &gt;= 0) (default 0.05)</input_port>
+      <input_port name="max_abs_velocity_rad_s" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: largest |velocity| the sensor can report, one per joint or one for all (rad/s)</input_port>
+      <input_port name="max_abs_effort_nm" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: largest |effort| the sensor can report, one per joint or one for all (N·m)</input_port>
+    </Condition>
+  </TreeNodesModel>
 </root>
