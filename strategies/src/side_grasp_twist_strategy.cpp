@@ -39,6 +39,7 @@ protected:
   NodeStatus onStart() override
   {
     owner_->plannedTwistRad() = 0.0;
+    fresh_grasp_ = false;  // an earlier attempt's grasp: no room left asks for a regrasp
     if (owner_->holdsOwnGrasp())
       return startRoomCheck(owner_->hold().tool_pose_base, {});
     return startRelease();
@@ -277,9 +278,11 @@ private:
     for (int k = 0; k < count; ++k)
       for (const double flip : { 0.0, M_PI })
       {
-        Eigen::Isometry3d pose =
-            motion_requests::tiltedSideGraspPose(observation_.pose_base, observation_.handle_angle_rad + k * step,
-                                                 owner_->graspRadiusM(), owner_->tiltRad());
+        const double angle = observation_.handle_angle_rad + k * step;
+        Eigen::Isometry3d pose = rim ? motion_requests::rimGraspPose(observation_.pose_base, angle,
+                                                                     owner_->graspRadiusM(), owner_->tiltRad())
+                                     : motion_requests::tiltedSideGraspPose(observation_.pose_base, angle,
+                                                                            owner_->graspRadiusM(), owner_->tiltRad());
         pose.linear() = pose.linear() * Eigen::AngleAxisd(flip, Eigen::Vector3d::UnitX()).toRotationMatrix();
         candidates_.push_back({ pose, {}, {}, 0.0 });
       }

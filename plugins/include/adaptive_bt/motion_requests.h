@@ -68,6 +68,26 @@ inline Eigen::Isometry3d tiltedSideGraspPose(const Eigen::Isometry3d& device_pos
   return pose;
 }
 
+/// A handwheel held at its rim, `radius_m` out along the direction `angle_rad` about +z: the rim
+/// between the jaws (along the tool's y, the tangent of the wheel there), so the jaws close across
+/// the rim, from its inside to its outside; the approach tilted by `tilt_rad` from the device's −z
+/// towards the hub, as tiltedSideGraspPose.
+inline Eigen::Isometry3d rimGraspPose(const Eigen::Isometry3d& device_pose_base, double angle_rad, double radius_m,
+                                      double tilt_rad)
+{
+  const Eigen::Matrix3d r = device_pose_base.linear();
+  const Eigen::Vector3d out = r * Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d axis = r.col(2);
+  Eigen::Matrix3d tool;
+  tool.col(0) = -std::cos(tilt_rad) * axis - std::sin(tilt_rad) * out;
+  tool.col(1) = axis.cross(out);
+  tool.col(2) = tool.col(0).cross(tool.col(1));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = device_pose_base.translation() + radius_m * out;
+  pose.linear() = tool;
+  return pose;
+}
+
 /// `tool_pose` moved back against its approach direction by `distance_m`.
 inline Eigen::Isometry3d backedOff(const Eigen::Isometry3d& tool_pose, double distance_m)
 {

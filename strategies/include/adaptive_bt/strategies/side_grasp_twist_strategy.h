@@ -35,8 +35,9 @@ namespace adaptive_bt::strategies
 ///   twist_speed_rad_s: 0.12 the handle's angular speed while turning
 ///   grasp_radius_m: 0.0275  where the handle is held, from the stem (a T-bar's end, a wheel's rim)
 ///   tilt_rad: 0.785         the approach tilted from along the stem towards the hub
-///   rim_candidates: 0       > 0: a rim, held at this many places evenly round it (else the
-///                           handle's ends, from its measured symmetry)
+///   rim_candidates: 0       > 0: a rim, held at this many places evenly round it with the rim
+///                           between the jaws (motion_requests::rimGraspPose); else the handle's
+///                           ends, from its measured symmetry, across the bar
 ///   grip_effort_nm: 10
 ///   approach_offset_m: 0.08 pre-grasp distance back along the approach
 ///   approach_speed_factor: 0.2   of the joint velocity limits
