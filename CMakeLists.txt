@@ -194,9 +194,12 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
           plugins/estimators/src/valve_rotation_estimator.cpp)
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
-    conditions/src/sensor_health_condition.cpp)
+    conditions/src/sensor_health_condition.cpp conditions/src/gripper_firm_condition.cpp
+    conditions/src/gripper_spike_condition.cpp conditions/src/object_slip_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
-  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp)
+  SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp
+    strategies/src/item_grasp_strategy.cpp strategies/src/item_grasp_node.cpp strategies/src/item_place_strategy.cpp
+    strategies/src/item_place_node.cpp strategies/src/lift_and_weigh_node.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
 abt_plugin_library(robot_actions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/robot_actions/include
@@ -463,6 +466,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The lockstep host: simulator, resources and runtime together.
   abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
   target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(lockstep_groceries_test test/unit/lockstep_groceries_test.cpp)
+  target_link_libraries(lockstep_groceries_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
 

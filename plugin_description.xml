@@ -32,6 +32,15 @@
   <class name="adaptive_bt/SensorHealthCondition" type="adaptive_bt::conditions::SensorHealthCondition" base_class_type="adaptive_bt::Condition">
     <description>Fail-safe: fires as a sensor fault when the joint state is missing, stale, not a number or out of the sensor's range.</description>
   </class>
+  <class name="adaptive_bt/GripperFirmCondition" type="adaptive_bt::conditions::GripperFirmCondition" base_class_type="adaptive_bt::Condition">
+    <description>Task condition: the gripper holds an object firmly (its effort at or above a threshold with the jaw stopped short of closed).</description>
+  </class>
+  <class name="adaptive_bt/GripperSpikeCondition" type="adaptive_bt::conditions::GripperSpikeCondition" base_class_type="adaptive_bt::Condition">
+    <description>Fires on a spike in gripper effort near the running strategy's grip limit for a fragile item.</description>
+  </class>
+  <class name="adaptive_bt/ObjectSlipCondition" type="adaptive_bt::conditions::ObjectSlipCondition" base_class_type="adaptive_bt::Condition">
+    <description>Fires when the held object slips, from the gripper's measured position and effort.</description>
+  </class>
 </library>
 <library path="lib/libadaptive_bt_strategies">
   <class name="adaptive_bt/SubtreeStrategy" type="adaptive_bt::strategies::SubtreeStrategy" base_class_type="adaptive_bt::Strategy">
@@ -39,6 +48,12 @@
   </class>
   <class name="adaptive_bt/JointTwistStrategy" type="adaptive_bt::strategies::JointTwistStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Twists a grasped device by turning one arm joint through a bounded angle at a set speed.</description>
+  </class>
+  <class name="adaptive_bt/ItemGraspStrategy" type="adaptive_bt::strategies::ItemGraspStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>Perceives a grocery item, approaches and grasps it, closing until firm within the item's grip limit.</description>
+  </class>
+  <class name="adaptive_bt/ItemPlaceStrategy" type="adaptive_bt::strategies::ItemPlaceStrategy" base_class_type="adaptive_bt::Strategy">
+    <description>Carries a held item to the basket at a selected speed factor, releases it and retracts; lifts and weighs it first.</description>
   </class>
 </library>
 <library path="lib/libadaptive_bt_test_leaves">

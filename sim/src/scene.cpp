@@ -359,6 +359,7 @@ SceneConfig loadScene(const std::string& path)
     ItemSpec spec;
     spec.pose_world =
         Eigen::Translation3d(r.vec3("position", Eigen::Vector3d::Zero())) * Eigen::Quaterniond::Identity();
+    spec.on_support = r.get<bool>("on_support", spec.on_support);
     spec.params = fromFileWithOverrides<GroceryParams>(r, dir, readGrocery);
     r.checkAllKnown();
     c.items.push_back(spec);

@@ -77,7 +77,10 @@ Simulator::Simulator(SceneConfig config)
   for (const auto& e : config_.estops)
     estops_.emplace_back(e.params, e.latched);
   for (const auto& it : config_.items)
+  {
     items_.emplace_back(it.params, it.pose_world);
+    items_.back().on_support = it.on_support;
+  }
   for (auto& v : config_.valves)
   {
     v.axis_world.normalize();
@@ -251,7 +254,12 @@ void Simulator::commandGripper(bool close, double max_effort_nm)
   else if (grasp_.kind != GraspKind::NONE)
   {
     if (grasp_.kind == GraspKind::ITEM)
-      items_[grasp_.index].held = false;
+    {
+      GroceryItem& it = items_[grasp_.index];
+      it.held = false;
+      it.carried = false;
+      it.rest_position_world = it.pose().translation();
+    }
     log("release", grasp_.name);
     grasp_ = Grasp();
   }
@@ -363,6 +371,10 @@ void Simulator::tryGrasp()
       grasp_.name = it.params().name;
       grasp_.index = i;
       it.held = true;
+      // The jaws close on it where it rests: on a support it is carried once the tool moves off
+      // that point; without one at once.
+      it.carried = !it.on_support;
+      it.rest_position_world = p;
       log("grasp", grasp_.name);
       return;
     }
@@ -455,10 +467,10 @@ void Simulator::step()
   }
   const Eigen::Vector3d v_tool_next = (p_tool - tool_position_world_) / dt;
   const Eigen::Vector3d a_tool = (v_tool_next - tool_velocity_world_) / dt;
-  if (grasp_.kind == GraspKind::ITEM)
+  if (grasp_.kind == GraspKind::ITEM && items_[grasp_.index].carried)
   {
     const GroceryItem& it = items_[grasp_.index];
-    // The item's weight and inertia, held by the jaws.
+    // The item's weight and inertia, held by the jaws (on its support the support carries it).
     force += it.params().mass_kg * (kGravityWorld - a_tool);
   }
 
@@ -567,7 +579,10 @@ void Simulator::step()
       log("item_damaged", it.params().name + " crushed: grip " + std::to_string(gripForceN()) + " N > " +
                               std::to_string(it.params().grip_force_limit_n) + " N");
     }
-    if (squeezing && it.requiredHoldForceN(tool_accel_world_, kGravityWorld) > it.holdableForceN(gripForceN()))
+    if (!it.carried && it.leftSupportAt(tool_position_world_))
+      it.carried = true;
+    if (squeezing && it.carried &&
+        it.requiredHoldForceN(tool_accel_world_, kGravityWorld) > it.holdableForceN(gripForceN()))
     {
       it.held = false;
       it.dropped = true;

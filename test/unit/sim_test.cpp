@@ -583,6 +583,46 @@ TEST(Simulator, HeldItemSlipsWhenAcceleratedBeyondTheGrip)
   EXPECT_TRUE(slow.item("juice_box").held);
 }
 
+TEST(Simulator, ItemRestingOnItsSupportNeitherSlipsNorLoadsTheArmUntilLifted)
+{
+  SceneConfig scene;
+  scene.sensors.grasp_offset_m = 0.0;
+  Simulator probe(scene);
+  const Eigen::Isometry3d tool = probe.plannedToolPoseWorld();
+  GroceryParams juice;
+  juice.name = "juice_box";
+  juice.mass_kg = 1.06;
+  juice.width_m = 0.07;
+  juice.friction_coefficient = 0.6;
+  scene.items.push_back({ juice, Eigen::Translation3d(tool.translation()) * Eigen::Quaterniond::Identity(), true });
+  Simulator empty(scene);
+  empty.stepFor(0.5);
+  // A light grip (0.1 N·m: 1.8 N, holding 2.2 N of its 10.4 N weight) on the item where it
+  // rests: the table carries it, so it neither slips nor loads the arm.
+  Simulator sim(scene);
+  sim.commandGripper(true, 0.1);
+  sim.stepFor(0.5);
+  ASSERT_EQ(sim.graspKind(), Simulator::GraspKind::ITEM);
+  EXPECT_FALSE(sim.item("juice_box").dropped);
+  EXPECT_NEAR(sim.effort()[1], empty.effort()[1], 0.05);
+  // Lifted 3 cm off it, the grip must hold the weight: it slips.
+  Eigen::Isometry3d up = sim.armBaseWorld().inverse() * sim.plannedToolPoseWorld();
+  up.translation().z() += 0.03;
+  const auto ik = sim.arm().inverseKinematics(up, sim.q());
+  ASSERT_TRUE(ik.converged);
+  ASSERT_EQ(sim.startTrajectory({ { ik.q, 1.0 } }), "");
+  sim.stepFor(1.2);
+  EXPECT_TRUE(sim.item("juice_box").dropped);
+  // With a firm grip it is carried, and its weight loads the shoulder.
+  Simulator firm(scene);
+  firm.commandGripper(true, 1.0);
+  firm.stepFor(0.5);
+  ASSERT_EQ(firm.startTrajectory({ { ik.q, 1.0 } }), "");
+  firm.stepFor(1.5);
+  EXPECT_FALSE(firm.item("juice_box").dropped);
+  EXPECT_GT(std::fabs(firm.effort()[1] - empty.effort()[1]), 1.0);
+}
+
 TEST(Simulator, FragileItemIsDamagedByTooStrongAGrip)
 {
   SceneConfig scene;

@@ -62,6 +62,15 @@ std::vector<SceneDevice> sceneDevices(const SceneConfig& scene)
     d.wall_depth_m = wallDepth(d);
     out.push_back(d);
   }
+  for (const auto& item : scene.items)
+  {
+    SceneDevice d;
+    d.name = item.params.name;
+    d.kind = SceneDevice::Kind::ITEM;
+    d.tags = tagsAttachedTo(scene, d.name);
+    d.world_T_device = deviceFrameWorld(item.pose_world.translation(), Eigen::Vector3d::UnitZ(), d.tags);
+    out.push_back(d);
+  }
   return out;
 }
 
@@ -134,7 +143,7 @@ CameraSnapshot takeSnapshot(Simulator& sim, const std::vector<SceneDevice>& devi
     else
     {
       s.handle_angle_rad.push_back(0.0);
-      s.push_m.push_back(std::max(0.0, sim.estop(d.name).stroke()));
+      s.push_m.push_back(d.kind == SceneDevice::Kind::ESTOP ? std::max(0.0, sim.estop(d.name).stroke()) : 0.0);
     }
   }
   for (const auto& tag : sim.config().tags)

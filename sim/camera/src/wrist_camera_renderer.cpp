@@ -237,6 +237,13 @@ perception::GrayImage WristCameraRenderer::draw(const CameraSnapshot& snapshot, 
   for (size_t i = 0; i < snapshot.devices.size(); ++i)
   {
     const SceneDevice& d = snapshot.devices[i];
+    if (d.kind == SceneDevice::Kind::ITEM)
+    {
+      // No item body is modelled: what the camera sees of an item is its tags.
+      for (const auto& tag : d.tags)
+        addTag(tag);
+      continue;
+    }
     const Eigen::Isometry3d camera_T_device = camera_T_world * d.world_T_device;
     const double reach_m = d.kind == SceneDevice::Kind::VALVE ? d.handle.radius_m : d.head_radius_m;
     clutter[i] = wallClutter(mix(scene_seed_, i + 1), reach_m + 0.04);

@@ -41,9 +41,26 @@ public:
   }
   bool isDamagedBy(double grip_force_n) const { return grip_force_n > p_.grip_force_limit_n; }
 
+  /// Whether the tool at `tool_position_world` has carried the item off where it rests: more
+  /// than `kLiftOffM` from it. Until then the support (the table) carries its weight.
+  bool leftSupportAt(const Eigen::Vector3d& tool_position_world) const
+  {
+    return (tool_position_world - rest_position_world).norm() > kLiftOffM;
+  }
+  static constexpr double kLiftOffM = 0.003;
+
   bool held = false;
   bool damaged = false;
   bool dropped = false;
+  /// Stands on a support (ItemSpec::on_support). Let go of, an item stays where it is (the
+  /// simulator does not model falling), so this does not change.
+  bool on_support = false;
+  /// Carried off its support (or grasped without one) since it was grasped: its weight and inertia load the grip and
+  /// the arm, and it can slip. Cleared when it is released.
+  bool carried = false;
+  /// Where it rests when not carried: where the scene placed it, where the gripper let go of it,
+  /// and while grasped, where the tool was when the jaws closed on it.
+  Eigen::Vector3d rest_position_world = Eigen::Vector3d::Zero();
 
 private:
   GroceryParams p_;

@@ -24,7 +24,7 @@ namespace adaptive_bt::sim
 ///   estops:
 ///     - {file: ../devices/estop.yaml, cap: [0.6, 0.2, 0.4], axis_out: [0, 0, 1], latched: false}
 ///   items:
-///     - {file: ../devices/orange.yaml, position: [0.5, -0.2, 0.3]}
+///     - {file: ../devices/orange.yaml, position: [0.5, -0.2, 0.3], on_support: true}
 ///   tags:
 ///     - {id: 3, size_m: 0.04, position: [0.85, 0.06, 0.95], rpy: [0, -1.5708, 0], attached_to: needle_valve}
 ///   basket: {position: [0.4, -0.35, 0.3], size_m: [0.3, 0.2, 0.12]}

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <random>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -99,6 +99,9 @@ struct ItemSpec
 {
   GroceryParams params;
   Eigen::Isometry3d pose_world = Eigen::Isometry3d::Identity();
+  /// Whether it stands on something (a table) that carries its weight until the gripper lifts it
+  /// off (GroceryItem::carried); false: it hangs where it is, its weight on the jaws at once.
+  bool on_support = false;
 };
 
 struct SensorParams

@@ -18,12 +18,16 @@ namespace adaptive_bt::sim
 /// points at angle 0: the x axis of the device's first tag, projected onto the handle's plane
 /// (the tag marks it), or, for a device without tags, the world's up (else world x) projected.
 /// A valve's handle is drawn at its simulated angle (Valve::angle(), 0 fully open) about +z.
+/// A grocery item's frame: origin at the item's centre where the scene places it, +z up (the
+/// world's), +x its first tag's x projected; its tags stay where the scene puts them (on the
+/// table), so perception finds an item where it was set down, not where it was carried.
 struct SceneDevice
 {
   enum class Kind
   {
     VALVE,
     ESTOP,
+    ITEM,  ///< a grocery item: only its tags are drawn (the simulator models no item body)
   };
   std::string name;
   Kind kind = Kind::VALVE;
@@ -39,7 +43,7 @@ struct SceneDevice
   std::vector<AprilTagSpec> tags;  ///< the tags attached to it (world poses)
 };
 
-/// Every valve and e-stop of the scene.
+/// Every valve, e-stop and grocery item of the scene.
 std::vector<SceneDevice> sceneDevices(const SceneConfig& scene);
 
 /// What perception is told about those devices: their tags in the device frame and handles.
