@@ -143,6 +143,24 @@ NodeStatus ItemGraspNode::onRunning()
       const NodeStatus moved = followMotion("the approach to " + item);
       if (moved != NodeStatus::SUCCESS)
         return moved;
+      phase_ = Phase::SETTLING;
+      phase_start_s_ = owner_->joints().latest().stamp_s;
+      return NodeStatus::RUNNING;
+    }
+    case Phase::SETTLING:
+      // The servo's last correction and the joints' damping fade before the efforts are read.
+      if (owner_->joints().latest().stamp_s - phase_start_s_ < owner_->settleS())
+        return NodeStatus::RUNNING;
+      // The arm's efforts at the pre-grasp pose without the item: the weight estimator's
+      // "before lifting". The place task's LiftAndWeigh lifts the item back to this pose.
+      averager_.start(owner_->arm().jointNames(), owner_->snapshotReadings());
+      phase_ = Phase::WEIGHING_EMPTY;
+      return NodeStatus::RUNNING;
+    case Phase::WEIGHING_EMPTY:
+    {
+      if (!averager_.add(owner_->joints().latest()))
+        return averager_.problem().empty() ? NodeStatus::RUNNING : fail("cannot weigh: " + averager_.problem());
+      owner_->snapshots().record(owner_->preLiftSnapshot(), averager_.lastStampS(), averager_.mean());
       const std::string why =
           planner.request(motion_requests::cartesian({ grasp_pose_ }, item, 1.0, owner_->graspSpeedMS()));
       if (!why.empty())
@@ -155,16 +173,6 @@ NodeStatus ItemGraspNode::onRunning()
       const NodeStatus moved = followMotion("the grasp motion to " + item);
       if (moved != NodeStatus::SUCCESS)
         return moved;
-      // The arm's efforts without the item, the weight estimator's "before lifting".
-      averager_.start(owner_->arm().jointNames(), owner_->snapshotReadings());
-      phase_ = Phase::WEIGHING_EMPTY;
-      return NodeStatus::RUNNING;
-    }
-    case Phase::WEIGHING_EMPTY:
-    {
-      if (!averager_.add(owner_->joints().latest()))
-        return averager_.problem().empty() ? NodeStatus::RUNNING : fail("cannot weigh: " + averager_.problem());
-      owner_->snapshots().record(owner_->preLiftSnapshot(), averager_.lastStampS(), averager_.mean());
       commanded_effort_nm_ = std::min(owner_->gripRampStartNm(), owner_->safeGripEffortNm());
       if (const std::string refusal = gripper.command(true, commanded_effort_nm_); !refusal.empty())
         return fail("the gripper refused to close on " + item + ": " + refusal);

@@ -75,14 +75,15 @@ void ItemGraspStrategy::onConfigure(const ParameterMap& params, const ResourceRe
   pre_lift_snapshot_ = params.get<std::string>("pre_lift_snapshot", pre_lift_snapshot_);
   snapshot_readings_ = params.get<int>("snapshot_readings", snapshot_readings_);
   hold_timeout_s_ = params.get<double>("hold_timeout_s", hold_timeout_s_);
+  settle_s_ = params.get<double>("settle_s", settle_s_);
   if (!(grip_safety_factor_ >= 1.0) || !(jaw_lever_m_ > 0.0) || !(grip_ramp_nm_s_ > 0.0) ||
       !(grip_ramp_start_nm_ > 0.0) || !(approach_offset_m_ > 0.0) || !(approach_speed_factor_ > 0.0) ||
       approach_speed_factor_ > 1.0 || !(grasp_speed_m_s_ > 0.0) || min_perception_quality_ < 0.0 ||
-      min_perception_quality_ > 1.0 || snapshot_readings_ < 1 || !(hold_timeout_s_ > 0.0))
+      min_perception_quality_ > 1.0 || snapshot_readings_ < 1 || !(hold_timeout_s_ > 0.0) || settle_s_ < 0.0)
     throw RuntimeError(describe() +
                        ": need grip_safety_factor >= 1; jaw_lever_m, grip_ramp_nm_s, grip_ramp_start_nm, "
                        "approach_offset_m, grasp_speed_m_s and hold_timeout_s positive; approach_speed_factor in "
-                       "(0, 1]; min_perception_quality in [0, 1]; snapshot_readings at least 1");
+                       "(0, 1]; min_perception_quality in [0, 1]; snapshot_readings at least 1; settle_s not negative");
   // The gripper is always in the list (EffortLimitCondition indexes a strategy's joints once);
   // its limit is infinite until an item is selected.
   current_limits_ = limits_;

@@ -43,10 +43,10 @@
               </AdaptiveTask>
               <AdaptiveTask name="place" max_attempts="1">
                 <Selector name="place_selector" type="adaptive_bt/CostMinimizingSelector"
-                          speed_alphas="0.05;0.05;0.05;0.05;0.05;0.05"/>
+                          speed_alphas="0.041;0.041;0.041;0.041;0.041;0.041"/>
                 <Estimator name="weight" type="adaptive_bt/ObjectWeightEstimator"/>
                 <Strategy name="carry" type="adaptive_bt/ItemPlaceStrategy"
-                          place_position_base="0.25;-0.4;-0.01" slot_step_base="-0.05;0;0" slots="4" carry_height_m="0.1"
+                          place_position_base="0.25;-0.4;-0.01" slot_step_base="-0.05;0;0" slots="4" carry_height_m="0.1" lift_m="0.08"
                           parameter_name="speed_factor" parameter_min="0.3" parameter_max="1.0"
                           joints="joint1;joint2;joint3;joint4;joint5;joint6" effort_limits_nm="15;30;15;15;15;15"
                           nominal_attempt_duration_s="6" nominal_overhead_s="1"/>

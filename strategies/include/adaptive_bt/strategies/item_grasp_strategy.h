@@ -59,6 +59,7 @@ namespace adaptive_bt::strategies
 ///   min_perception_quality: 0.2
 ///   pre_lift_snapshot: pre_lift
 ///   snapshot_readings: 10        readings averaged into a snapshot
+///   settle_s: 0.2                still time at the pre-grasp pose before weighing
 ///   hold_timeout_s: 2.0
 ///   (plus the standard Strategy parameters: joints, effort_limits_nm, nominal_*)
 /// \endcode
@@ -95,6 +96,7 @@ public:
   const std::string& preLiftSnapshot() const { return pre_lift_snapshot_; }
   int snapshotReadings() const { return snapshot_readings_; }
   double holdTimeoutS() const { return hold_timeout_s_; }
+  double settleS() const { return settle_s_; }
   const std::vector<double>& viewQ() const { return view_q_; }
 
 protected:
@@ -127,6 +129,7 @@ private:
   std::string pre_lift_snapshot_ = "pre_lift";
   int snapshot_readings_ = 10;
   double hold_timeout_s_ = 2.0;
+  double settle_s_ = 0.2;
 };
 
 }  // namespace adaptive_bt::strategies
