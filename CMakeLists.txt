@@ -466,6 +466,8 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   # The lockstep host: simulator, resources and runtime together.
   abt_add_unit_test(lockstep_valve_test test/unit/lockstep_valve_test.cpp)
   target_link_libraries(lockstep_valve_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(groceries_conditions_test test/unit/groceries_conditions_test.cpp)
+  target_link_libraries(groceries_conditions_test adaptive_bt_runtime adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_groceries_test test/unit/lockstep_groceries_test.cpp)
   target_link_libraries(lockstep_groceries_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
