@@ -17,7 +17,7 @@
        to the grasp of the same item: a held item is then held again at its safe grip, a lost
        one is grasped anew. docs/tasks.md ("groceries_packing") gives every parameter's source.
        Needs JointStateSource, ArmMotion, GripperControl, DevicePerception, MotionPlanner and
-       EffortSnapshots: in lockstep, build/bin/sim_demo (dash dash)task groceries_packing. -->
+       EffortSnapshots: in lockstep with build/bin/sim_demo and the task groceries_packing (docs/tasks.md gives the command). -->
   <BehaviorTree ID="Main">
     <SubTree ID="PackGroceries" first="plastic_bottle" second="juice_box" third="orange" fourth="toy_banana"/>
   </BehaviorTree>

@@ -4,7 +4,7 @@
        one. It can only use the lowest speed factor: a continuous strategy runs at its a_L
        (parameter_min, 0.3) whatever the item weighs. The same monitor, recovery and recording,
        so the experiments get its attempts and samples. Run it with
-       build/bin/sim_demo (dash dash)task groceries_packing (dash dash)baseline. -->
+       build/bin/sim_demo, the task groceries_packing and the baseline option (docs/tasks.md gives the command). -->
   <BehaviorTree ID="Main">
     <SubTree ID="PackGroceries" first="plastic_bottle" second="juice_box" third="orange" fourth="toy_banana"/>
   </BehaviorTree>
