@@ -197,11 +197,15 @@ abt_plugin_library(estimators INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/es
 abt_plugin_library(conditions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/conditions/include
   SOURCES conditions/src/effort_limit_condition.cpp conditions/src/effort_signature_condition.cpp
     conditions/src/sensor_health_condition.cpp conditions/src/button_state_condition.cpp
-    conditions/src/valve_seated_condition.cpp conditions/src/task_goal_reached_condition.cpp)
+    conditions/src/valve_seated_condition.cpp conditions/src/task_goal_reached_condition.cpp
+    conditions/src/gripper_firm_condition.cpp conditions/src/gripper_spike_condition.cpp
+    conditions/src/object_slip_condition.cpp)
 abt_plugin_library(strategies INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/strategies/include
   SOURCES strategies/src/joint_twist_strategy.cpp strategies/src/head_on_grasp_node.cpp strategies/src/subtree_strategy.cpp
           strategies/src/side_grasp_twist_strategy.cpp strategies/src/grasp_owner.cpp
-          strategies/src/button_press_strategy.cpp strategies/src/press_node.cpp)
+          strategies/src/button_press_strategy.cpp strategies/src/press_node.cpp
+    strategies/src/item_grasp_strategy.cpp strategies/src/item_grasp_node.cpp strategies/src/item_place_strategy.cpp
+    strategies/src/item_place_node.cpp strategies/src/lift_and_weigh_node.cpp)
 abt_plugin_library(test_leaves INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_leaves/include
   SOURCES plugins/test_leaves/src/test_leaves_library.cpp)
 abt_plugin_library(robot_actions INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plugins/robot_actions/include
@@ -488,6 +492,10 @@ if(ADAPTIVE_BT_ROS_FREE_ONLY OR CATKIN_ENABLE_TESTING)
   target_link_libraries(paper_tasks_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_estop_test test/unit/lockstep_estop_test.cpp)
   target_link_libraries(lockstep_estop_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
+  abt_add_unit_test(groceries_conditions_test test/unit/groceries_conditions_test.cpp)
+  target_link_libraries(groceries_conditions_test adaptive_bt_runtime adaptive_bt_shipped_registry)
+  abt_add_unit_test(lockstep_groceries_test test/unit/lockstep_groceries_test.cpp)
+  target_link_libraries(lockstep_groceries_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   abt_add_unit_test(lockstep_host_test test/unit/lockstep_host_test.cpp)
   target_link_libraries(lockstep_host_test adaptive_bt_lockstep adaptive_bt_shipped_registry)
   # The Groot2 models: of <AdaptiveTask> against its parser and the shipped plugins, of documents.
