@@ -75,6 +75,10 @@ check_match bad_bench 2 "must be a positive integer" -- --bench-ticks 0 "$DATA/s
 # Other modes.
 check_match models 0 '<Action ID="TestAction">' -- --models
 check_match models_condition 0 '<Condition ID="TestCondition">' -- --models
+check_match models_adaptive_task 0 '<Control ID="AdaptiveTask">' -- --models
+check_match models_shipped 0 '<Action ID="adaptive_bt.MoveArmToJoints">' -- --plugins shipped --models
+check_match write_models_no_file 2 "--write-models needs one or more tree files" -- --write-models
+check_match write_models_and_models 2 "exclude each other" -- --models --write-models "$DATA/semantics_E1.xml"
 check_match bench_ticks 0 '^ns_per_tick [0-9]+(\.[0-9]+)?$' -- --bench-ticks 1000 "$DATA/semantics_E7.xml"
 check_match bench_load 0 '^us_per_load [0-9]+(\.[0-9]+)?$' -- --bench-load 10 "$DATA/semantics_E7.xml"
 check_match expand 0 '<ReactiveSequence>' -- --expand "$DATA/semantics_E7.xml"
