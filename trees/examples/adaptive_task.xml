@@ -1,8 +1,7 @@
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <!-- An adaptive task with scripted stand-in strategies, runnable without a robot:
-         build/bin/bt_run trees/examples/adaptive_task.xml          (events on stderr)
-       and bt_run's expand option prints the engine tree it becomes (docs/adaptive.md; the
-       option's two dashes are not allowed in an XML comment: a strict reader rejects the file).
+         build/bin/bt_run trees/examples/adaptive_task.xml    (events on stderr; its expand
+       option prints the engine tree: docs/adaptive.md. No two dashes in an XML comment.)
        The fast strategy fails its first attempt (a counted failure) and succeeds on the
        re-attempt; with no recorded data the selector uses the nominal durations, so it picks
        the fast one both times. The task has no task conditions, so it is complete when its
