@@ -48,9 +48,21 @@
   </class>
   <class name="adaptive_bt/ValveSeatedCondition" type="adaptive_bt::conditions::ValveSeatedCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: the valve is tight, from the steep rise of the joint efforts when a steady turn meets its seat.</description>
+    <parameter name="joints" type="std::vector&lt;std::string&gt;">the joints whose efforts are watched; default joint1;...;joint6</parameter>
+    <parameter name="rise_rate_nm_s" type="double" default="10">the joint efforts&apos; rise (norm, N·m/s) that marks the seat&apos;s stop</parameter>
+    <parameter name="window_s" type="double" default="0.05">the rise is measured over this window (s)</parameter>
+    <parameter name="average_readings" type="int" default="5">readings averaged at each end of the window</parameter>
+    <parameter name="samples" type="int" default="40">consecutive readings the rise must last (longer than the window)</parameter>
+    <parameter name="steady_s" type="double" default="0.3">the turn must have been steady this long (s, at least window_s)</parameter>
+    <parameter name="min_speed_rad_s" type="double" default="0.02">the joint speeds&apos; norm must stay above this (rad/s)</parameter>
+    <parameter name="min_turn_rate_rad_s" type="double" default="0.05">the valve&apos;s measured rotation must advance at least this fast (rad/s, positive)</parameter>
+    <parameter name="strategies" type="std::vector&lt;std::string&gt;">the strategies it applies to; empty: any</parameter>
   </class>
   <class name="adaptive_bt/TaskGoalReachedCondition" type="adaptive_bt::conditions::TaskGoalReachedCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: the estimated task state has reached its goal (e.g. a valve loosened to the requested angle).</description>
+    <parameter name="reached_when" type="std::string" default="at_least">at_least: value &gt;= goal - tolerance; at_most: value &lt;= goal + tolerance</parameter>
+    <parameter name="tolerance" type="double" default="0">in the task state&apos;s unit (not negative)</parameter>
+    <parameter name="strategies" type="std::vector&lt;std::string&gt;">the strategies it applies to; empty: any</parameter>
   </class>
   <class name="adaptive_bt/SensorHealthCondition" type="adaptive_bt::conditions::SensorHealthCondition" base_class_type="adaptive_bt::Condition">
     <description>Fail-safe: fires as a sensor fault when the joint state is missing, stale, not a number or out of the sensor's range.</description>
@@ -64,15 +76,33 @@
   </class>
   <class name="adaptive_bt/ButtonStateCondition" type="adaptive_bt::conditions::ButtonStateCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: a latching button (an e-stop) measured pressed (latched down) or released; not done while its state is missing or stale.</description>
+    <parameter name="state" type="std::string">pressed or released: the task is done when the button is in this state (required)</parameter>
+    <parameter name="samples" type="int">consecutive readings that must agree</parameter>
+    <parameter name="stale_after_s" type="double">a device reading older than this is a sensor fault (s)</parameter>
   </class>
   <class name="adaptive_bt/GripperFirmCondition" type="adaptive_bt::conditions::GripperFirmCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: the gripper holds an object firmly (its effort at or above a threshold with the jaw stopped short of closed).</description>
+    <parameter name="joint" type="std::string">the gripper&apos;s joint name</parameter>
+    <parameter name="firm_effort_nm" type="double">the least gripper effort that is firm (N·m)</parameter>
+    <parameter name="limit_fraction" type="double">firm also needs this fraction of the strategy&apos;s gripper limit</parameter>
+    <parameter name="closed_position_rad" type="double">a jaw at this angle has closed on nothing (rad)</parameter>
+    <parameter name="samples" type="int">consecutive readings that must agree</parameter>
   </class>
   <class name="adaptive_bt/GripperSpikeCondition" type="adaptive_bt::conditions::GripperSpikeCondition" base_class_type="adaptive_bt::Condition">
     <description>Fires on a spike in gripper effort near the running strategy's grip limit for a fragile item.</description>
+    <parameter name="joint" type="std::string">the gripper&apos;s joint name</parameter>
+    <parameter name="fraction" type="double">fires above this fraction of the strategy&apos;s gripper limit</parameter>
+    <parameter name="debounce_samples" type="int">consecutive readings above it</parameter>
+    <parameter name="stale_after_s" type="double">a joint state older than this is a sensor fault (s)</parameter>
   </class>
   <class name="adaptive_bt/ObjectSlipCondition" type="adaptive_bt::conditions::ObjectSlipCondition" base_class_type="adaptive_bt::Condition">
     <description>Fires when the held object slips, from the gripper's measured position and effort.</description>
+    <parameter name="joint" type="std::string">the gripper&apos;s joint name</parameter>
+    <parameter name="closing_tolerance_rad" type="double">the jaw closing past its held position by more than this is a slip (rad)</parameter>
+    <parameter name="closed_position_rad" type="double">a jaw at this angle holds nothing (rad)</parameter>
+    <parameter name="min_hold_effort_nm" type="double">a closing effort below this is a slip (N·m)</parameter>
+    <parameter name="debounce_samples" type="int">consecutive readings that must agree</parameter>
+    <parameter name="stale_after_s" type="double">a joint state older than this is a sensor fault (s)</parameter>
   </class>
 </library>
 <library path="lib/libadaptive_bt_strategies">
@@ -95,18 +125,73 @@
     <parameter name="grasp_speed_m_s" type="double" default="0.03">speed of the straight grasp motion (m/s, positive)</parameter>
     <parameter name="min_perception_quality" type="double" default="0.2">lowest perception quality accepted [0, 1]</parameter>
     <parameter name="handle_symmetry_rad" type="double" default="3.14159">the handle&apos;s rotational symmetry when perception does not give it (rad, positive)</parameter>
+    <parameter name="handle" type="std::string" default="bar">bar: a T-bar between the jaws; round: a round head (an e-stop&apos;s), grasped at any angle</parameter>
+    <parameter name="view_distance_m" type="double" default="0.25">letting go of another strategy&apos;s grasp, the tool first steps back this far in front of the hub to perceive (m, positive)</parameter>
   </class>
   <class name="adaptive_bt/SideGraspTwistStrategy" type="adaptive_bt::strategies::SideGraspTwistStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Grasps a valve's handle from the side and turns it with the whole arm about the stem (the paper's high-torque strategy).</description>
+    <parameter name="device" type="std::string">device to perceive and grasp, e.g. needle_valve (required)</parameter>
+    <parameter name="direction" type="double" default="1">+1 turns right-handed about the device&apos;s +z (closes a valve), -1 opens</parameter>
+    <parameter name="twist_rad" type="double" default="1.5">the longest turn of one attempt (rad)</parameter>
+    <parameter name="min_twist_rad" type="double" default="0.3">a shorter possible turn than this asks for a regrasp (rad, positive)</parameter>
+    <parameter name="twist_speed_rad_s" type="double" default="0.12">the handle&apos;s angular speed while turning (rad/s, positive)</parameter>
+    <parameter name="grasp_radius_m" type="double" default="0.0275">where the handle is held, from the stem: a T-bar&apos;s end, a wheel&apos;s rim (m, positive)</parameter>
+    <parameter name="tilt_rad" type="double" default="0.785">the approach tilted from along the stem towards the hub (rad, |tilt| &lt; pi/2)</parameter>
+    <parameter name="rim_candidates" type="int" default="0">&gt; 0: a rim, held at this many places round it; 0: the handle&apos;s ends</parameter>
+    <parameter name="grip_effort_nm" type="double" default="10">gripper effort closing on the handle (N·m, positive)</parameter>
+    <parameter name="approach_offset_m" type="double" default="0.08">pre-grasp distance back along the approach (m, positive)</parameter>
+    <parameter name="approach_speed_factor" type="double" default="0.2">speed factor of the planned approach (0, 1]</parameter>
+    <parameter name="grasp_speed_m_s" type="double" default="0.03">speed of the straight grasp motion (m/s, positive)</parameter>
+    <parameter name="min_perception_quality" type="double" default="0.2">lowest perception quality accepted [0, 1]</parameter>
+    <parameter name="view_distance_m" type="double" default="0.32">letting go, the tool first steps back this far in front of the hub to perceive (m, positive)</parameter>
   </class>
   <class name="adaptive_bt/ButtonPressStrategy" type="adaptive_bt::strategies::ButtonPressStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Presses a push-lock button: perceives it, approaches on its axis, pushes a bounded stroke at a set speed, retracts.</description>
+    <parameter name="device" type="std::string">the button to perceive and press, e.g. estop (required)</parameter>
+    <parameter name="press_stroke_m" type="double">how deep the push goes below the cap (m)</parameter>
+    <parameter name="max_push_m" type="double">the deepest push ever planned (m), short of the end stop</parameter>
+    <parameter name="push_speed_m_s" type="double">speed of the push (m/s, positive)</parameter>
+    <parameter name="retract_speed_m_s" type="double">speed of the retract (m/s, positive)</parameter>
+    <parameter name="approach_offset_m" type="double">pre-press distance above the cap, on the button&apos;s axis (m, positive)</parameter>
+    <parameter name="approach_speed_factor" type="double">speed factor of the planned approach (0, 1]</parameter>
+    <parameter name="min_perception_quality" type="double">lowest perception quality accepted [0, 1]</parameter>
+    <parameter name="grip_effort_nm" type="double">gripper effort while pushing with closed jaws (N·m)</parameter>
   </class>
   <class name="adaptive_bt/ItemGraspStrategy" type="adaptive_bt::strategies::ItemGraspStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Perceives a grocery item, approaches and grasps it, closing until firm within the item's grip limit.</description>
+    <parameter name="item" type="std::string">the item to grasp, usually a blackboard key such as {@item}</parameter>
+    <parameter name="grasp_position" type="std::string">where the grasp was made, written for the place (a blackboard key)</parameter>
+    <parameter name="grip_limits_n" type="std::vector&lt;std::string&gt;">item:limit pairs, the grip force (N) above which each item is damaged (required)</parameter>
+    <parameter name="view_q" type="std::vector&lt;double&gt;">joint positions (rad) from which the wrist camera sees the items (required)</parameter>
+    <parameter name="gripper_joint" type="std::string">the gripper&apos;s joint name in the joint state</parameter>
+    <parameter name="grip_safety_factor" type="double">the grip limit divided by this is the safe grip</parameter>
+    <parameter name="jaw_lever_m" type="double">gripper torque to fingertip force (m)</parameter>
+    <parameter name="grip_ramp_nm_s" type="double">how fast the closing effort rises (N·m/s)</parameter>
+    <parameter name="grip_ramp_start_nm" type="double">the closing effort the ramp starts from (N·m)</parameter>
+    <parameter name="approach_offset_m" type="double">pre-grasp height above the item (m, positive)</parameter>
+    <parameter name="approach_speed_factor" type="double">speed factor of the planned approach (0, 1]</parameter>
+    <parameter name="grasp_speed_m_s" type="double">speed of the straight descent (m/s, positive)</parameter>
+    <parameter name="min_perception_quality" type="double">lowest perception quality accepted [0, 1]</parameter>
+    <parameter name="pre_lift_snapshot" type="std::string">the name of the effort snapshot taken before lifting</parameter>
+    <parameter name="snapshot_readings" type="int">readings averaged for the snapshot</parameter>
+    <parameter name="hold_timeout_s" type="double">how long the closed grip waits for the firm-grip condition (s)</parameter>
+    <parameter name="settle_s" type="double">settling time before a snapshot (s)</parameter>
   </class>
   <class name="adaptive_bt/ItemPlaceStrategy" type="adaptive_bt::strategies::ItemPlaceStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Carries a held item to the basket at a selected speed factor, releases it and retracts; lifts and weighs it first.</description>
+    <parameter name="item" type="std::string">the item held, usually a blackboard key such as {@item}</parameter>
+    <parameter name="place_position_base" type="std::vector&lt;double&gt;">x;y;z of the first drop slot in the arm&apos;s base frame (m, required)</parameter>
+    <parameter name="slot_step_base" type="std::vector&lt;double&gt;">x;y;z step from one drop slot to the next (m)</parameter>
+    <parameter name="slots" type="int">how many drop slots the basket has</parameter>
+    <parameter name="carry_height_m" type="double">height of the carry above the drop (m)</parameter>
+    <parameter name="retract_m" type="double">retract after the release (m); default: carry_height_m</parameter>
+    <parameter name="max_speed_factor" type="double">joint speed factor at a = 1</parameter>
+    <parameter name="max_linear_speed_m_s" type="double">linear speed of the descent at a = 1 (m/s)</parameter>
+    <parameter name="lift_m" type="double">how far the lift before weighing goes (m)</parameter>
+    <parameter name="lift_speed_m_s" type="double">speed of the lift (m/s)</parameter>
+    <parameter name="post_lift_snapshot" type="std::string">the name of the effort snapshot taken after lifting</parameter>
+    <parameter name="snapshot_readings" type="int">readings averaged for the snapshot</parameter>
+    <parameter name="settle_s" type="double">settling time before a snapshot (s)</parameter>
   </class>
 </library>
 <library path="lib/libadaptive_bt_test_leaves">

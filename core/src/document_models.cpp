@@ -19,6 +19,11 @@ bool isNodeAttribute(const std::string& attribute)
 
 struct Usage
 {
+  /// Names of the <Strategy> elements of the document: a strategy registers node types of its own,
+  /// `<name>.<Local>`, only when its task is instantiated, so no factory knows them beforehand.
+  std::vector<std::string> strategy_names;
+  /// Such a strategy node's ID -> its attributes in order of first use, with their first value.
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> strategy_nodes;
   std::vector<std::string> node_ids;
   /// Subtree ID -> its remapped attributes in order of first use, with their first value.
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> subtrees;
@@ -43,6 +48,20 @@ void collect(const NodeFactory& factory, const XmlElement& e, Usage& usage)
   else
   {
     const NodeManifest* manifest = factory.manifest(e.tag);
+    const size_t dot = e.tag.find('.');
+    if (!manifest && !factory.elementModel(e.tag) && dot != std::string::npos &&
+        std::find(usage.strategy_names.begin(), usage.strategy_names.end(), e.tag.substr(0, dot)) !=
+            usage.strategy_names.end())
+    {
+      auto& ports = usage.strategy_nodes[e.tag];
+      for (const auto& [name, value] : e.attributes)
+        if (!isNodeAttribute(name) &&
+            std::none_of(ports.begin(), ports.end(), [&](const auto& p) { return p.first == name; }))
+          ports.emplace_back(name, value);
+      for (const XmlElement& child : e.children)
+        collect(factory, child, usage);
+      return;
+    }
     if (!manifest && !factory.elementModel(e.tag))
       throw LoadError(e.fileName(), e.line,
                       "<" + e.tag +
@@ -56,6 +75,24 @@ void collect(const NodeFactory& factory, const XmlElement& e, Usage& usage)
     collect(factory, child, usage);
 }
 
+void collectStrategyNames(const XmlElement& e, std::vector<std::string>& names)
+{
+  if (e.tag == "Strategy")
+    if (const std::string* name = e.attribute("name"))
+      names.push_back(*name);
+  for (const XmlElement& child : e.children)
+    collectStrategyNames(child, names);
+}
+
+XmlElement portOfUse(const std::string& name, const std::string& value)
+{
+  XmlElement port;
+  const bool is_reference = value.size() >= 2 && value.front() == '{' && value.back() == '}';
+  port.tag = is_reference ? "inout_port" : "input_port";
+  port.attributes.emplace_back("name", name);
+  return port;
+}
+
 bool isBlank(const std::string& text, size_t from, size_t to)
 {
   return std::all_of(text.begin() + long(from), text.begin() + long(to),
@@ -67,6 +104,9 @@ XmlElement documentNodesModel(const NodeFactory& factory, const XmlElement& docu
 {
   Usage usage;
   std::map<std::string, const XmlElement*> written_subtrees;
+  for (const XmlElement& child : document.children)
+    if (child.tag == "BehaviorTree")
+      collectStrategyNames(child, usage.strategy_names);
   for (const XmlElement& child : document.children)
   {
     if (child.tag == "BehaviorTree")
@@ -82,6 +122,16 @@ XmlElement documentNodesModel(const NodeFactory& factory, const XmlElement& docu
   std::sort(usage.node_ids.begin(), usage.node_ids.end());
   for (const std::string& id : usage.node_ids)
     models.children.push_back(factory.nodeModel(id));
+  // A strategy's own node: an Action with the ports the document gives it.
+  for (const auto& [id, used_ports] : usage.strategy_nodes)
+  {
+    XmlElement action;
+    action.tag = "Action";
+    action.attributes.emplace_back("ID", id);
+    for (const auto& [name, value] : used_ports)
+      action.children.push_back(portOfUse(name, value));
+    models.children.push_back(std::move(action));
+  }
   for (const auto& [id, used_ports] : usage.subtrees)
   {
     XmlElement subtree;
@@ -109,11 +159,7 @@ XmlElement documentNodesModel(const NodeFactory& factory, const XmlElement& docu
                                         });
       if (declared)
         continue;
-      XmlElement port;
-      const bool is_reference = value.size() >= 2 && value.front() == '{' && value.back() == '}';
-      port.tag = is_reference ? "inout_port" : "input_port";
-      port.attributes.emplace_back("name", name);
-      subtree.children.push_back(std::move(port));
+      subtree.children.push_back(portOfUse(name, value));
     }
     models.children.push_back(std::move(subtree));
   }

@@ -135,7 +135,12 @@ def check_file(path, reference, problems):
     for tree in root.findall("BehaviorTree"):
         for node in tree:
             walk(node, visit)
+    # A strategy's own nodes (<name>.<Local>, registered when its task is instantiated) are known
+    # only to the document: their entries are checked against its use above, not against bt_run.
+    strategies = {e.get("name") for tree in root.findall("BehaviorTree") for e in tree.iter("Strategy")}
     for node_id, entry in sorted(nodes.items()):
+        if "." in node_id and node_id.split(".", 1)[0] in strategies:
+            continue
         ref = reference.get(node_id)
         if ref is None:
             problems.append("%s: the model has %s, which bt_run --plugins shipped --models does not know"

@@ -175,6 +175,13 @@ TEST(ShippedPluginParameters, DeclaredAreExactlyTheOnesEachClassReads)
     { "std::vector<std::string>", "joint6" },
     { "std::vector<double>", "1" },
   };
+  // Required parameters whose values have a form of their own.
+  const std::map<std::string, std::string> sample_of_parameter = {
+    { "grip_limits_n", "orange:30" },
+    { "state", "pressed" },
+    { "view_q", "0;0;0;0;0;0" },
+    { "place_position_base", "0.3;0;0.2" },
+  };
   struct Base
   {
     std::string base_class;
@@ -208,6 +215,9 @@ TEST(ShippedPluginParameters, DeclaredAreExactlyTheOnesEachClassReads)
       for (const PluginParameter& p : *declared)
         declared_names.insert(p.name);
       std::map<std::string, std::string> values = { { "zz_not_a_parameter", "1" } };
+      // A continuous strategy needs its range's lower end (a common parameter) to start at all.
+      if (name == "adaptive_bt/ItemPlaceStrategy")
+        values["parameter_min"] = "0.3";
       std::string message;
       for (int round = 0; round < 8; ++round)
       {
@@ -230,7 +240,7 @@ TEST(ShippedPluginParameters, DeclaredAreExactlyTheOnesEachClassReads)
             std::find_if(declared->begin(), declared->end(), [&](const PluginParameter& d) { return d.name == key; });
         ASSERT_NE(p, declared->end()) << name << " requires '" << key << "', which it does not declare";
         ASSERT_TRUE(sample_of_type.count(p->type)) << "no sample value for type " << p->type;
-        values[key] = sample_of_type.at(p->type);
+        values[key] = sample_of_parameter.count(key) ? sample_of_parameter.at(key) : sample_of_type.at(p->type);
       }
       ASSERT_THAT(message, HasSubstr("unknown parameter 'zz_not_a_parameter'"));
       std::set<std::string> read = listAfter(message, "known parameters: ");

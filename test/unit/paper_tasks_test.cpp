@@ -31,6 +31,7 @@ struct TaskRunResult
   bool valve_tight = false;
   double valve_rotation_from_closed_rad = 0.0;
   bool estop_latched = false;
+  int items_damaged_or_dropped = 0;
   std::string story;  ///< one line per attempt, for failure messages
 };
 
@@ -75,6 +76,8 @@ TaskRunResult runTask(const std::string& task, const std::string& tree_path, uin
   }
   if (!scene.estops.empty())
     r.estop_latched = sim.estop(scene.estops.front().params.name).isLatched();
+  for (const auto& i : scene.items)
+    r.items_damaged_or_dropped += sim.item(i.params.name).damaged || sim.item(i.params.name).dropped;
   return r;
 }
 
@@ -114,8 +117,10 @@ TEST_P(EveryPaperTask, SucceedsFromItsDefaultSceneWithoutDamage)
   const TaskRunResult r = runTask(task, treePath(task, baseline));
   ASSERT_EQ(r.status, NodeStatus::SUCCESS) << r.story;
   EXPECT_EQ(r.damage_events, 0);
-  if (task == "needle_valve_tighten")
+  if (task == "needle_valve_tighten" || task == "globe_valve_tighten")
     EXPECT_TRUE(r.valve_tight);
+  if (task == "groceries_packing")
+    EXPECT_EQ(r.items_damaged_or_dropped, 0);
   if (task == "needle_valve_loosen")  // opened by the requested 3 rad, from the simulator's truth
     EXPECT_NEAR(r.valve_rotation_from_closed_rad, 3.0, 0.05);
   if (task == "estop_press")
@@ -124,11 +129,11 @@ TEST_P(EveryPaperTask, SucceedsFromItsDefaultSceneWithoutDamage)
     EXPECT_FALSE(r.estop_latched);
 }
 
-// The tasks whose trees exist so far (issue 10 lists the rest: walk_and_manipulate,
-// globe_valve_tighten, groceries_packing).
+// The tasks whose trees exist so far (walk_and_manipulate is still to come, issue 10).
 INSTANTIATE_TEST_SUITE_P(Tasks, EveryPaperTask,
                          ::testing::Combine(::testing::Values("needle_valve_tighten", "needle_valve_loosen",
-                                                              "estop_press", "estop_release"),
+                                                              "globe_valve_tighten", "estop_press", "estop_release",
+                                                              "groceries_packing"),
                                             ::testing::Bool()),
                          [](const auto& info)
                          { return std::get<0>(info.param) + (std::get<1>(info.param) ? "_baseline" : "_adaptive"); });
