@@ -133,8 +133,9 @@ NodeStatus PressNode::onRunning()
       return startWhenPlanned(Phase::PUSHING, "push");
     case Phase::PUSHING:
     {
-      // The measured stroke ends the push: the base yields under the force, so how far the
-      // plan went says little about how far the head went.
+      // The measured stroke ends the push, before the plan's deepest point: where the head
+      // is, not where the plan put the tool (perception's error along the axis, and on the
+      // robot the base's give under the push, move the two apart).
       if (owner_->deviceState().latest().stroke_m >= owner_->pressStrokeM())
       {
         owner_->arm().cancel();

@@ -37,6 +37,7 @@ struct EStopRun
   double max_effort_ratio = 0.0;             ///< the report's largest effort / safe limit
   double max_true_stroke_m = 0.0;            ///< the simulator's own stroke, its largest
   std::vector<double> peak_pushing_nm;       ///< per joint, |effort| while pushing a head that started out
+  double deviation_at_deepest_m = 0.0;       ///< the base's give along the push, there
   std::vector<double> effort_at_deepest_nm;  ///< per joint, signed, where the stroke was largest
   std::string story;                         ///< everything, for a failing assertion
 };
@@ -75,6 +76,11 @@ EStopRun runTree(const std::string& tree_path, const std::string& task, sim::Sce
     {
       out.max_true_stroke_m = button.stroke();
       out.effort_at_deepest_nm.assign(effort.data(), effort.data() + 6);
+      // The base's give under the push, along it: the deflected tool against the undeflected
+      // one (the simulator's contacts are at the undeflected tool; docs/tasks.md).
+      const Eigen::Vector3d inward = -sim.estopSpec("estop").axis_out_world;
+      out.deviation_at_deepest_m =
+          (sim.plannedToolPoseWorld().translation() - sim.toolPoseWorld().translation()).dot(inward);
     }
     for (size_t j = 0; j < 6; ++j)
       out.peak_effort_nm[j] = std::max(out.peak_effort_nm[j], std::fabs(effort[Eigen::Index(j)]));
@@ -131,8 +137,12 @@ std::string efforts(const std::vector<double>& effort_nm)
 
 std::string efforts(const EStopRun& run)
 {
-  return efforts(run.peak_effort_nm) + "; while pushed: " + efforts(run.peak_pushing_nm) + "; at the deepest stroke (" +
-         formatRounded(run.max_true_stroke_m * 1000, 3) + " mm): " + efforts(run.effort_at_deepest_nm);
+  std::string s = efforts(run.peak_effort_nm);
+  if (run.peak_pushing_nm != std::vector<double>(6, 0.0))
+    s += "; while pushing: " + efforts(run.peak_pushing_nm) + "; at the deepest stroke, " +
+         formatRounded(run.max_true_stroke_m * 1000, 3) + " mm (the base's give " +
+         formatRounded(run.deviation_at_deepest_m * 1000, 3) + " mm): " + efforts(run.effort_at_deepest_nm);
+  return s;
 }
 
 void expectPressed(const EStopRun& run)
@@ -206,8 +216,8 @@ TEST(LockstepEStop, ASeedGivesTheSameResultTwice)
 TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
 {
   // estop_press_adaptive.xml's strategy without the task condition that ends the push at the
-  // latch: the push must end itself at its measured stroke (7.75 mm), short of the 10 mm end
-  // stop, although its plan goes 25 mm deep, and retract. (A task without task conditions is
+  // latch: the push must end itself at its measured stroke (7.75 mm), before its plan's 8.75 mm,
+  // and retract. (A task without task conditions is
   // complete when its strategy succeeds.)
   const std::string tree = testing::TempDir() + "/estop_push_alone.xml";
   {
@@ -217,7 +227,7 @@ TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
         <Selector name="selector" type="adaptive_bt/FixedOrderSelector"/>
         <Estimator name="button" type="adaptive_bt/ButtonStateEstimator" mode="press"/>
         <Strategy name="push" type="adaptive_bt/ButtonPressStrategy" device="estop" press_stroke_m="0.00775"
-                  max_push_m="0.025" joints="joint1;joint2;joint3;joint4;joint5;joint6"
+                  max_push_m="0.00875" joints="joint1;joint2;joint3;joint4;joint5;joint6"
                   effort_limits_nm="15;30;15;15;15;15"/>
         <StrategyCondition name="effort_limit" type="adaptive_bt/EffortLimitCondition"/>
         <Setup><adaptive_bt.MoveArmToJoints positions="0;0.6250;-0.9397;0.3146;0;0" duration_s="3.0"/></Setup>
@@ -229,8 +239,8 @@ TEST(LockstepEStop, ThePushAloneStopsAtItsStrokeShortOfTheEndStopAndRetracts)
   EXPECT_EQ(run.damage_events, 0) << run.story;
   const sim::EStopParams datasheet =
       sim::loadScene(std::string(ABT_SOURCE_DIR) + "/config/scenes/estop_press.yaml").estops.at(0).params;
-  EXPECT_GT(run.max_true_stroke_m, 0.0075) << run.story;
-  EXPECT_LT(run.max_true_stroke_m, datasheet.stop_at_m - 0.001) << run.story;
+  EXPECT_NEAR(run.max_true_stroke_m, 0.00775, 0.00025) << "the push ends at its stroke: " << run.story;
+  EXPECT_LT(run.max_true_stroke_m, datasheet.stop_at_m) << run.story;
   EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
   std::cout << "peak efforts: " << efforts(run) << "\n";
 }

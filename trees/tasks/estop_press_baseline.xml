@@ -10,8 +10,9 @@
        finds the e-stop by its tag. "push" closes the jaws into a pusher, perceives the button,
        plans the approach to 2 cm in front of its head, pushes along the axis at 10 mm/s until the
        measured stroke is 7.75 mm (midway between the 5.5 mm latch and the 10 mm end stop), at
-       most 25 mm as planned (the base gives way under the push), and retracts. "pressed" is the
-       latch measured by the DeviceStateSource from the tool's position along the button's axis.
+       most 8.75 mm as planned (short of the end stop by more than perception's error along the
+       axis), and retracts. "pressed" is the latch measured by the DeviceStateSource from the
+       tool's position along the button's axis (believed 1 mm past the 5.5 mm latch depth).
        Safe effort limits: the standard factor 2 (15 N·m, joint2 30 N·m).
        The Exit and the Recovery take the arm back to the viewing pose, clear of the panel.
        Needs JointStateSource, DeviceStateSource, ArmMotion, GripperControl, DevicePerception
@@ -21,7 +22,7 @@
       <Selector name="selector" type="adaptive_bt/FixedOrderSelector" order="push"/>
       <Estimator name="button" type="adaptive_bt/ButtonStateEstimator" mode="press"/>
       <Strategy name="push" type="adaptive_bt/ButtonPressStrategy" device="estop" press_stroke_m="0.00775"
-                max_push_m="0.025" push_speed_m_s="0.01" retract_speed_m_s="0.05" approach_offset_m="0.02"
+                max_push_m="0.00875" push_speed_m_s="0.01" retract_speed_m_s="0.05" approach_offset_m="0.02"
                 approach_speed_factor="0.2" joints="joint1;joint2;joint3;joint4;joint5;joint6"
                 effort_limits_nm="15;30;15;15;15;15"
                 nominal_attempt_duration_s="6" nominal_progress_per_attempt="1" nominal_overhead_s="3"/>

@@ -19,19 +19,17 @@ namespace adaptive_bt::strategies
 /// pre-press pose `approach_offset_m` out along +z, the tool pointing along −z; the tool then
 /// pushes in a straight line at `push_speed_m_s` until the DeviceStateSource measures the stroke
 /// `press_stroke_m` (past the latch, short of the end stop), at most `max_push_m` below the
-/// head's top as planned — more than the stroke, because the quadruped's base gives way under
-/// the push force (ARCHITECTURE: the base controller knows nothing of the arm), so the tool
-/// falls behind its plan — and retracts in a straight line to the pre-press pose at
-/// `retract_speed_m_s`. The push and the retract are planned with the device as allowed contact. An attempt that
-/// finishes without the task being done (the latch not measured) is a "strategy finished" re-attempt, not counted; each
-/// failure notes its reason (Strategy::noteFailure).
+/// head's top as planned (short of the end stop too, so that the plan alone cannot reach it),
+/// and retracts in a straight line to the pre-press pose at `retract_speed_m_s`. The push and the retract are planned
+/// with the device as allowed contact. An attempt that finishes without the task being done (the latch not measured) is
+/// a "strategy finished" re-attempt, not counted; each failure notes its reason (Strategy::noteFailure).
 ///
 /// Needs ArmMotion, GripperControl, DevicePerception, MotionPlanner and DeviceStateSource (the
 /// button's measured stroke).
 /// \code
 ///   device: estop                the device to perceive and press (required)
 ///   press_stroke_m: 0.00775      the measured stroke that ends the push
-///   max_push_m: 0.025            the push as planned, below the head's top
+///   max_push_m: 0.00875           the push as planned, below the head's top
 ///   push_speed_m_s: 0.01         along the axis while pushing
 ///   retract_speed_m_s: 0.05      back out to the pre-press pose
 ///   approach_offset_m: 0.02      the pre-press pose in front of the head's top
@@ -72,7 +70,7 @@ private:
   std::shared_ptr<DeviceStateSource> device_state_;
   std::string device_;
   double press_stroke_m_ = 0.00775;
-  double max_push_m_ = 0.025;
+  double max_push_m_ = 0.00875;
   double push_speed_m_s_ = 0.01;
   double retract_speed_m_s_ = 0.05;
   double approach_offset_m_ = 0.02;
