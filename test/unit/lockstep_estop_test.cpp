@@ -156,7 +156,8 @@ void expectPressed(const EStopRun& run)
   EXPECT_THAT(run.attempts.back(), HasSubstr("latched down")) << run.story;
   // The standard limits held all along (15 N·m, joint2 30 N·m).
   EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
-  std::cout << "peak efforts: " << efforts(run) << "; " << run.simulated_s << " s simulated\n";
+  std::cout << "peak efforts: " << efforts(run) << "; largest effort / safe limit " << run.max_effort_ratio << "; "
+            << run.simulated_s << " s simulated\n";
 }
 
 void expectReleased(const EStopRun& run)
@@ -169,7 +170,8 @@ void expectReleased(const EStopRun& run)
   EXPECT_THAT(run.attempts.back(), HasSubstr("task_complete")) << run.story;
   EXPECT_THAT(run.attempts.back(), HasSubstr("released")) << run.story;
   EXPECT_LT(run.max_effort_ratio, 1.0) << run.story;
-  std::cout << "peak efforts: " << efforts(run) << "; " << run.simulated_s << " s simulated\n";
+  std::cout << "peak efforts: " << efforts(run) << "; largest effort / safe limit " << run.max_effort_ratio << "; "
+            << run.simulated_s << " s simulated\n";
 }
 }  // namespace
 
