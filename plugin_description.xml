@@ -64,6 +64,9 @@
   </class>
   <class name="adaptive_bt/ButtonStateCondition" type="adaptive_bt::conditions::ButtonStateCondition" base_class_type="adaptive_bt::Condition">
     <description>Task condition: a latching button (an e-stop) measured pressed (latched down) or released; not done while its state is missing or stale.</description>
+    <parameter name="state" type="std::string" default="pressed">the latch that completes the task: pressed (latched down) or released</parameter>
+    <parameter name="samples" type="int" default="1">consecutive new device readings showing it (at least 1)</parameter>
+    <parameter name="stale_after_s" type="double" default="0.25">a device reading older than this cannot judge: not done, a sensor fault (s, positive)</parameter>
   </class>
 </library>
 <library path="lib/libadaptive_bt_strategies">
@@ -86,12 +89,22 @@
     <parameter name="grasp_speed_m_s" type="double" default="0.03">speed of the straight grasp motion (m/s, positive)</parameter>
     <parameter name="min_perception_quality" type="double" default="0.2">lowest perception quality accepted [0, 1]</parameter>
     <parameter name="handle_symmetry_rad" type="double" default="3.14159">the handle&apos;s rotational symmetry when perception does not give it (rad, positive)</parameter>
+    <parameter name="handle" type="std::string" default="bar">bar: perception must measure the handle&apos;s angle; round: the jaws grip the head at any angle (an e-stop&apos;s)</parameter>
   </class>
   <class name="adaptive_bt/SideGraspTwistStrategy" type="adaptive_bt::strategies::SideGraspTwistStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Grasps a valve's handle from the side and turns it with the whole arm about the stem (the paper's high-torque strategy).</description>
   </class>
   <class name="adaptive_bt/ButtonPressStrategy" type="adaptive_bt::strategies::ButtonPressStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Presses a push-lock button: perceives it, approaches on its axis, pushes a bounded stroke at a set speed, retracts.</description>
+    <parameter name="device" type="std::string">the button to perceive and press, e.g. estop (required)</parameter>
+    <parameter name="press_stroke_m" type="double" default="0.00775">the measured stroke that ends the push: past the latch, short of the end stop (m, positive)</parameter>
+    <parameter name="max_push_m" type="double" default="0.00875">how deep the push is planned below the perceived head (m, at least press_stroke_m)</parameter>
+    <parameter name="push_speed_m_s" type="double" default="0.01">tool speed along the axis while pushing (m/s, positive)</parameter>
+    <parameter name="retract_speed_m_s" type="double" default="0.05">tool speed back out to the pre-press pose (m/s, positive)</parameter>
+    <parameter name="approach_offset_m" type="double" default="0.02">distance in front of the head where the approach ends (m, positive)</parameter>
+    <parameter name="approach_speed_factor" type="double" default="0.2">speed factor of the planned approach (0, 1]</parameter>
+    <parameter name="min_perception_quality" type="double" default="0.2">lowest perception quality accepted [0, 1]</parameter>
+    <parameter name="grip_effort_nm" type="double" default="5">gripper effort closing the jaws into a pusher (N·m, positive)</parameter>
   </class>
 </library>
 <library path="lib/libadaptive_bt_test_leaves">

@@ -6,7 +6,7 @@ namespace adaptive_bt::conditions
 {
 void ButtonStateCondition::onConfigure(const ParameterMap& params, const ResourceRegistry& resources)
 {
-  const std::string state = params.require<std::string>("state");
+  const std::string state = params.get<std::string>("state", "pressed");
   if (state != "pressed" && state != "released")
     throw RuntimeError(describe() + ": state must be 'pressed' or 'released', got '" + state + "'");
   want_pressed_ = state == "pressed";

@@ -77,29 +77,35 @@
       <input_port name="parameter_name" type="std::string">name of the parameter the selector chooses (default speed_factor) [every strategy]</input_port>
       <input_port name="parameter_min" type="double">lower end of a continuous parameter (&gt; 0); absent: the parameter is fixed [every strategy]</input_port>
       <input_port name="parameter_max" type="double">upper end of a continuous parameter (&gt;= parameter_min) (default 1) [every strategy]</input_port>
+      <input_port name="device" type="std::string">adaptive_bt/ButtonPressStrategy: the button to perceive and press, e.g. estop (required) | adaptive_bt/JointTwistStrategy: device to perceive and grasp (e.g. needle_valve); empty: no approach, the handle is held already</input_port>
+      <input_port name="press_stroke_m" type="double">adaptive_bt/ButtonPressStrategy: the measured stroke that ends the push: past the latch, short of the end stop (m, positive) (default 0.00775)</input_port>
+      <input_port name="max_push_m" type="double">adaptive_bt/ButtonPressStrategy: how deep the push is planned below the perceived head (m, at least press_stroke_m) (default 0.00875)</input_port>
+      <input_port name="push_speed_m_s" type="double">adaptive_bt/ButtonPressStrategy: tool speed along the axis while pushing (m/s, positive) (default 0.01)</input_port>
+      <input_port name="retract_speed_m_s" type="double">adaptive_bt/ButtonPressStrategy: tool speed back out to the pre-press pose (m/s, positive) (default 0.05)</input_port>
+      <input_port name="approach_offset_m" type="double">adaptive_bt/ButtonPressStrategy: distance in front of the head where the approach ends (m, positive) (default 0.02) | adaptive_bt/JointTwistStrategy: distance in front of the handle where the approach ends (m, positive) (default 0.08)</input_port>
+      <input_port name="approach_speed_factor" type="double">adaptive_bt/ButtonPressStrategy: speed factor of the planned approach (0, 1] (default 0.2) | adaptive_bt/JointTwistStrategy: speed factor of the planned approach (0, 1] (default 0.2)</input_port>
+      <input_port name="min_perception_quality" type="double">adaptive_bt/ButtonPressStrategy: lowest perception quality accepted [0, 1] (default 0.2) | adaptive_bt/JointTwistStrategy: lowest perception quality accepted [0, 1] (default 0.2)</input_port>
+      <input_port name="grip_effort_nm" type="double">adaptive_bt/ButtonPressStrategy: gripper effort closing the jaws into a pusher (N·m, positive) (default 5) | adaptive_bt/JointTwistStrategy: gripper effort closing on the handle (N·m, positive) (default 10)</input_port>
       <input_port name="joint" type="std::string">adaptive_bt/JointTwistStrategy: the arm joint that twists, e.g. joint6 (required)</input_port>
       <input_port name="direction" type="double">adaptive_bt/JointTwistStrategy: +1 or -1: the joint's direction of turning (default 1)</input_port>
       <input_port name="twist_rad" type="double">adaptive_bt/JointTwistStrategy: angle turned per attempt (rad, positive) (default 0.5)</input_port>
       <input_port name="speed_rad_s" type="double">adaptive_bt/JointTwistStrategy: joint speed while twisting (rad/s, positive) (default 0.5)</input_port>
       <input_port name="wind_speed_rad_s" type="double">adaptive_bt/JointTwistStrategy: joint speed winding back during a regrasp (rad/s); default: speed_rad_s</input_port>
       <input_port name="limit_margin_rad" type="double">adaptive_bt/JointTwistStrategy: distance kept from the joint's range limit; a regrasp comes first (rad, &gt;= 0) (default 0.1)</input_port>
-      <input_port name="grip_effort_nm" type="double">adaptive_bt/JointTwistStrategy: gripper effort closing on the handle (N·m, positive) (default 10)</input_port>
-      <input_port name="device" type="std::string">adaptive_bt/JointTwistStrategy: device to perceive and grasp (e.g. needle_valve); empty: no approach, the handle is held already</input_port>
-      <input_port name="approach_offset_m" type="double">adaptive_bt/JointTwistStrategy: distance in front of the handle where the approach ends (m, positive) (default 0.08)</input_port>
-      <input_port name="approach_speed_factor" type="double">adaptive_bt/JointTwistStrategy: speed factor of the planned approach (0, 1] (default 0.2)</input_port>
       <input_port name="grasp_speed_m_s" type="double">adaptive_bt/JointTwistStrategy: speed of the straight grasp motion (m/s, positive) (default 0.03)</input_port>
-      <input_port name="min_perception_quality" type="double">adaptive_bt/JointTwistStrategy: lowest perception quality accepted [0, 1] (default 0.2)</input_port>
       <input_port name="handle_symmetry_rad" type="double">adaptive_bt/JointTwistStrategy: the handle's rotational symmetry when perception does not give it (rad, positive) (default 3.14159)</input_port>
+      <input_port name="handle" type="std::string">adaptive_bt/JointTwistStrategy: bar: perception must measure the handle's angle; round: the jaws grip the head at any angle (an e-stop's) (default bar)</input_port>
       <input_port name="tree" type="std::string">adaptive_bt/SubtreeStrategy: ID of the &lt;BehaviorTree&gt; of the document that is the strategy (required)</input_port>
     </Action>
     <Condition ID="StrategyCondition">
       <input_port name="type" type="std::string">lookup name of the condition's class (e.g. adaptive_bt/EffortLimitCondition); absent: the instance of that name made earlier (by the host or another element)</input_port>
       <input_port name="reattempt" type="std::string">how a re-attempt after it fired is accounted: counted, regrasp, strategy_switch or not_counted (default: the class's own) [every condition]</input_port>
-      <input_port name="stale_after_s" type="double">adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
+      <input_port name="state" type="std::string">adaptive_bt/ButtonStateCondition: the latch that completes the task: pressed (latched down) or released (default pressed)</input_port>
+      <input_port name="samples" type="int">adaptive_bt/ButtonStateCondition: consecutive new device readings showing it (at least 1) (default 1) | adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
+      <input_port name="stale_after_s" type="double">adaptive_bt/ButtonStateCondition: a device reading older than this cannot judge: not done, a sensor fault (s, positive) (default 0.25) | adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
       <input_port name="debounce_samples" type="int">adaptive_bt/EffortLimitCondition: consecutive readings over a limit before it fires (at least 1) (default 1)</input_port>
       <input_port name="joint" type="std::string">adaptive_bt/EffortSignatureCondition: the joint whose effort shows the signature (required)</input_port>
       <input_port name="threshold_nm" type="double">adaptive_bt/EffortSignatureCondition: |effort| at or above which a reading counts (N·m, positive; required)</input_port>
-      <input_port name="samples" type="int">adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
       <input_port name="strategies" type="std::vector&lt;std::string&gt;">adaptive_bt/EffortSignatureCondition: strategies during which it can succeed, e.g. &quot;high_torque&quot;; empty: any</input_port>
       <input_port name="joints" type="std::vector&lt;std::string&gt;">adaptive_bt/SensorHealthCondition: the joints to check, e.g. &quot;joint1;joint2&quot; (required)</input_port>
       <input_port name="position_min_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: lowest position the sensor can report, one per joint or one for all (rad; with position_max_rad)</input_port>
@@ -111,11 +117,12 @@
     <Condition ID="TaskCondition">
       <input_port name="type" type="std::string">lookup name of the condition's class (e.g. adaptive_bt/EffortLimitCondition); absent: the instance of that name made earlier (by the host or another element)</input_port>
       <input_port name="reattempt" type="std::string">how a re-attempt after it fired is accounted: counted, regrasp, strategy_switch or not_counted (default: the class's own) [every condition]</input_port>
-      <input_port name="stale_after_s" type="double">adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
+      <input_port name="state" type="std::string">adaptive_bt/ButtonStateCondition: the latch that completes the task: pressed (latched down) or released (default pressed)</input_port>
+      <input_port name="samples" type="int">adaptive_bt/ButtonStateCondition: consecutive new device readings showing it (at least 1) (default 1) | adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
+      <input_port name="stale_after_s" type="double">adaptive_bt/ButtonStateCondition: a device reading older than this cannot judge: not done, a sensor fault (s, positive) (default 0.25) | adaptive_bt/EffortLimitCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1) | adaptive_bt/SensorHealthCondition: a joint state older than this is a sensor fault (s, positive) (default 0.1)</input_port>
       <input_port name="debounce_samples" type="int">adaptive_bt/EffortLimitCondition: consecutive readings over a limit before it fires (at least 1) (default 1)</input_port>
       <input_port name="joint" type="std::string">adaptive_bt/EffortSignatureCondition: the joint whose effort shows the signature (required)</input_port>
       <input_port name="threshold_nm" type="double">adaptive_bt/EffortSignatureCondition: |effort| at or above which a reading counts (N·m, positive; required)</input_port>
-      <input_port name="samples" type="int">adaptive_bt/EffortSignatureCondition: consecutive readings at or above the threshold (at least 1) (default 5)</input_port>
       <input_port name="strategies" type="std::vector&lt;std::string&gt;">adaptive_bt/EffortSignatureCondition: strategies during which it can succeed, e.g. &quot;high_torque&quot;; empty: any</input_port>
       <input_port name="joints" type="std::vector&lt;std::string&gt;">adaptive_bt/SensorHealthCondition: the joints to check, e.g. &quot;joint1;joint2&quot; (required)</input_port>
       <input_port name="position_min_rad" type="std::vector&lt;double&gt;">adaptive_bt/SensorHealthCondition: lowest position the sensor can report, one per joint or one for all (rad; with position_max_rad)</input_port>

@@ -19,7 +19,7 @@ namespace adaptive_bt::conditions
 ///
 /// Needs DeviceStateSource.
 /// \code
-///   state: pressed | released    the latch that completes the task
+///   state: pressed               pressed | released: the latch that completes the task
 ///   samples: 1                   consecutive readings of it
 ///   stale_after_s: 0.25          older device readings cannot judge
 /// \endcode
