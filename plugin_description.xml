@@ -143,7 +143,7 @@
     <parameter name="approach_speed_factor" type="double" default="0.2">speed factor of the planned approach (0, 1]</parameter>
     <parameter name="grasp_speed_m_s" type="double" default="0.03">speed of the straight grasp motion (m/s, positive)</parameter>
     <parameter name="min_perception_quality" type="double" default="0.2">lowest perception quality accepted [0, 1]</parameter>
-    <parameter name="view_distance_m" type="double" default="0.32">letting go, the tool first steps back this far in front of the hub to perceive (m, positive)</parameter>
+    <parameter name="view_distance_m" type="double" default="0.25">letting go, the tool first steps back this far in front of the hub to perceive (m, positive)</parameter>
   </class>
   <class name="adaptive_bt/ButtonPressStrategy" type="adaptive_bt::strategies::ButtonPressStrategy" base_class_type="adaptive_bt::Strategy">
     <description>Presses a push-lock button: perceives it, approaches on its axis, pushes a bounded stroke at a set speed, retracts.</description>

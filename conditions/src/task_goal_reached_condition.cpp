@@ -21,10 +21,12 @@ void TaskGoalReachedCondition::onConfigure(const ParameterMap& params, const Res
 ConditionResult TaskGoalReachedCondition::onCheck(const ConditionContext& ctx)
 {
   if (!ctx.task_state ||
-      (ctx.active_strategy && !strategies_.empty() &&
-       std::find(strategies_.begin(), strategies_.end(), ctx.active_strategy->name()) == strategies_.end()))
+      (!strategies_.empty() && (!ctx.active_strategy || std::find(strategies_.begin(), strategies_.end(),
+                                                                  ctx.active_strategy->name()) == strategies_.end())))
     return { false, "" };
   const TaskState& s = *ctx.task_state;
+  if (!s.known)  // a default, not a measurement: it cannot show the task is done
+    return { false, "" };
   const bool reached = at_least_ ? s.value >= s.goal - tolerance_ : s.value <= s.goal + tolerance_;
   if (!reached)
     return { false, "" };

@@ -33,6 +33,7 @@ void ValveSeatedCondition::onResetForAttempt()
 {
   history_.clear();
   count_ = 0;
+  last_stamp_s_ = -1.0;
 }
 
 std::vector<double> ValveSeatedCondition::meanEffortsEndingAt(size_t last) const

@@ -23,6 +23,7 @@ NodeStatus HeadOnGraspNode::onStart()
   leaving_grasp_ = owner_->gripper().isGrasping();
   if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
     return fail("the gripper refused to open for the grasp: " + refusal);
+  noteGraspOwner(owner_->gripper(), nullptr);  // letting go: nobody's grasp
   phase_ = Phase::OPENING;
   settle_.reset();
   return NodeStatus::RUNNING;
@@ -211,6 +212,8 @@ NodeStatus HeadOnGraspNode::onRunning()
         return fail("the grasp motion did not arrive: " + st.message);
       if (const std::string refusal = gripper.command(true, owner_->gripEffortNm()); !refusal.empty())
         return fail("the gripper refused to close on " + owner_->device() + "'s hub: " + refusal);
+      // Ours from the close command on: a halt while the jaws close leaves them closing on it.
+      noteGraspOwner(gripper, owner_);
       phase_ = Phase::CLOSING;
       settle_.reset();
       return NodeStatus::RUNNING;
@@ -220,7 +223,6 @@ NodeStatus HeadOnGraspNode::onRunning()
         return NodeStatus::RUNNING;
       if (!gripper.isGrasping())
         return fail("the gripper closed on nothing at " + owner_->device() + "'s hub");
-      noteGraspOwner(gripper, owner_);
       owner_->noteSetupDone();
       return NodeStatus::SUCCESS;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grasp_owner.h"
 #include "gripper_settle.h"
 #include "head_on_grasp_node.h"
 
@@ -27,6 +28,7 @@ protected:
       return startTwist();
     if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
       return fail("the gripper refused to open for the regrasp: " + refusal);
+    noteGraspOwner(owner_->gripper(), nullptr);
     phase_ = Phase::OPENING;
     settle_.reset();
     return NodeStatus::RUNNING;
@@ -62,6 +64,7 @@ protected:
           return fail("turning " + owner_->joint() + " back for the regrasp did not arrive: " + st.message);
         if (const std::string refusal = g.command(true, owner_->gripEffortNm()); !refusal.empty())
           return fail("the gripper refused to close for the regrasp: " + refusal);
+        noteGraspOwner(g, owner_);
         phase_ = Phase::CLOSING;
         settle_.reset();
         return NodeStatus::RUNNING;

@@ -1,5 +1,7 @@
 #include "press_node.h"
 
+#include <cmath>
+
 #include "adaptive_bt/motion_requests.h"
 #include "adaptive_bt/strategies/button_press_strategy.h"
 #include "perception_poll.h"
@@ -136,7 +138,16 @@ NodeStatus PressNode::onRunning()
       // The measured stroke ends the push, before the plan's deepest point: where the head
       // is, not where the plan put the tool (perception's error along the axis, and on the
       // robot the base's give under the push, move the two apart).
-      if (owner_->deviceState().latest().stroke_m >= owner_->pressStrokeM())
+      const DeviceReading stroke = owner_->deviceState().latest();
+      if (!stroke.received() || !std::isfinite(stroke.stroke_m))
+      {
+        // Without the stroke nothing ends the push where it should: stop here (fail closed).
+        owner_->arm().cancel();
+        owner_->noteFailure("the push stopped: the button's stroke is not measured (" +
+                            std::string(stroke.received() ? "not a number" : "no device reading yet") + ")");
+        return NodeStatus::FAILURE;
+      }
+      if (stroke.stroke_m >= owner_->pressStrokeM())
       {
         owner_->arm().cancel();
         return requestStraight(pre_press_, owner_->retractSpeedMS(), Phase::PLANNING_RETRACT, "retract");

@@ -149,6 +149,8 @@ protected:
           return fail("the grasp motion did not arrive: " + st.message);
         if (const std::string refusal = gripper.command(true, owner_->gripEffortNm()); !refusal.empty())
           return fail("the gripper refused to close on " + owner_->device() + "'s handle: " + refusal);
+        // Ours from the close command on: a halt while the jaws close leaves them closing on it.
+        owner_->noteOwnGrasp();
         phase_ = Phase::CLOSING;
         settle_.reset();
         return NodeStatus::RUNNING;
@@ -159,7 +161,6 @@ protected:
         if (!gripper.isGrasping())
           return fail("the gripper closed on nothing at " + owner_->device() + "'s handle");
         owner_->hold() = { true, observation_.pose_base, chosen_grasp_pose_ };
-        owner_->noteOwnGrasp();
         owner_->noteSetupDone();
         fresh_grasp_ = true;
         return startRoomCheck(chosen_grasp_pose_, {});
@@ -213,6 +214,7 @@ private:
     fresh_grasp_ = false;
     if (const std::string refusal = owner_->gripper().command(false, owner_->gripEffortNm()); !refusal.empty())
       return fail("the gripper refused to open: " + refusal);
+    noteGraspOwner(owner_->gripper(), nullptr);  // letting go: nobody's grasp
     phase_ = Phase::OPENING;
     settle_.reset();
     return NodeStatus::RUNNING;

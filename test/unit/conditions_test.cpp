@@ -8,6 +8,7 @@
 #include "adaptive_bt/conditions/effort_limit_condition.h"
 #include "adaptive_bt/conditions/effort_signature_condition.h"
 #include "adaptive_bt/conditions/sensor_health_condition.h"
+#include "adaptive_bt/conditions/task_goal_reached_condition.h"
 #include "adaptive_bt/strategies/subtree_strategy.h"
 
 using namespace adaptive_bt;
@@ -256,4 +257,43 @@ TEST(SensorHealthCondition, RangesAreOptionalAndBadParametersFailAtLoad)
               HasSubstr("joint 'wrist' has position_min_rad >= position_max_rad"));
   EXPECT_THAT(loadError({ { "stale_after_s", "0" } }), HasSubstr("stale_after_s must be a positive number"));
   EXPECT_THAT(loadError({ { "joints", "" } }), HasSubstr("joints"));
+}
+
+TEST(TaskGoalReachedCondition, DoneOnlyOnAKnownStateAtItsGoal)
+{
+  Fixture f;
+  conditions::TaskGoalReachedCondition c;
+  c.initialize("valve_open", "adaptive_bt/TaskGoalReachedCondition", params({ { "tolerance", "0.01" } }), f.resources);
+  ConditionContext ctx = f.context(0.0);
+  EXPECT_FALSE(c.check(ctx).satisfied);  // no task state: nobody can tell
+  TaskState s;
+  s.goal = 3.0;
+  s.value = 2.5;
+  ctx.task_state = &s;
+  EXPECT_FALSE(c.check(ctx).satisfied);
+  s.value = 2.995;
+  const ConditionResult done = c.check(ctx);
+  EXPECT_TRUE(done.satisfied);
+  EXPECT_THAT(done.reason, HasSubstr("reached its goal 3"));
+  s.known = false;  // the same value as a default, not a measurement
+  EXPECT_FALSE(c.check(ctx).satisfied);
+}
+
+TEST(TaskGoalReachedCondition, AStrategyFilterNeedsARunningStrategyOfTheList)
+{
+  Fixture f;
+  conditions::TaskGoalReachedCondition c;
+  c.initialize("valve_open", "adaptive_bt/TaskGoalReachedCondition", params({ { "strategies", "high" } }), f.resources);
+  TaskState s;
+  s.goal = 1.0;
+  s.value = 1.0;
+  ConditionContext ctx = f.context(0.0);
+  ctx.task_state = &s;
+  EXPECT_FALSE(c.check(ctx).satisfied);  // "low" runs
+  ctx.active_strategy = nullptr;
+  EXPECT_FALSE(c.check(ctx).satisfied);
+  conditions::TaskGoalReachedCondition misspelt;
+  EXPECT_THROW(misspelt.initialize("x", "adaptive_bt/TaskGoalReachedCondition", params({ { "reached_when", "above" } }),
+                                   f.resources),
+               RuntimeError);
 }

@@ -9,8 +9,8 @@ namespace adaptive_bt::conditions
 {
 /// Task condition: the task's estimated state has reached its goal (the paper's "valve
 /// loosened to the requested angle": ValveRotationEstimator mode="loosen" with
-/// target_rotation_rad). Not satisfied while the task has no estimator or its estimate is
-/// unavailable (nobody can tell the task is done).
+/// target_rotation_rad). Not satisfied while the task has no estimator, its estimate is
+/// unavailable, or its state is a default rather than known (nobody can tell the task is done).
 /// \code
 ///   reached_when: at_least   at_least: value >= goal - tolerance; at_most: value <= goal + tolerance
 ///   tolerance: 0             in the state's unit

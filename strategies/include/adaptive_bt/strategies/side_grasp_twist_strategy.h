@@ -43,8 +43,8 @@ namespace adaptive_bt::strategies
 ///   approach_speed_factor: 0.2   of the joint velocity limits
 ///   grasp_speed_m_s: 0.03   the straight move onto the handle
 ///   min_perception_quality: 0.2
-///   view_distance_m: 0.32   letting go, the tool first steps back to this far in front of the
-///                           hub, along the stem (the wrist camera 0.3 m from it), to perceive
+///   view_distance_m: 0.25   letting go, the tool first steps back to this far in front of the
+///                           hub, along the stem, to perceive (motion_requests::viewPose)
 ///   (plus the standard Strategy parameters: joints, effort_limits_nm, nominal_*)
 /// \endcode
 class SideGraspTwistStrategy : public Strategy
@@ -113,7 +113,7 @@ private:
   double approach_speed_factor_ = 0.2;
   double grasp_speed_m_s_ = 0.03;
   double min_perception_quality_ = 0.2;
-  double view_distance_m_ = 0.32;
+  double view_distance_m_ = 0.25;
   Hold hold_;
   MotionPlan planned_twist_;
   double planned_twist_rad_ = 0.0;
