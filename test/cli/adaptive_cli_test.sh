@@ -109,7 +109,12 @@ expect report_missing_trial 2 'report: --trial N is missing' -- "$BIN/report" "$
 expect report_bad_trial 2 "report: --trial 'two': expected a trial id" -- "$BIN/report" "$TMP/sim.db" --trial two --out "$TMP/r"
 expect report_extra 2 "report: unexpected argument 'extra'" -- "$BIN/report" "$TMP/sim.db" extra --trial 1 --out "$TMP/r"
 expect sim_demo_bad_arg 2 "unknown argument '--frobnicate'" -- "$BIN/sim_demo" --frobnicate
-expect sim_demo_no_valve 2 'needs a scene with a valve' -- "$BIN/sim_demo" --scene "$SRC/config/scenes/estop.yaml"
+expect sim_demo_no_device 2 'has no valve, e-stop or item to manipulate' -- "$BIN/sim_demo" --scene "$SRC/test/cli/nothing_to_manipulate.yaml"
+expect sim_demo_unknown_task 2 "unknown task 'tighten'; expected one of: needle_valve_tighten needle_valve_loosen walk_and_manipulate" -- "$BIN/sim_demo" --task tighten
+expect sim_demo_baseline_alone 2 '--baseline needs --task' -- "$BIN/sim_demo" --baseline
+expect sim_demo_task_and_tree 2 '--task and --tree exclude each other' -- "$BIN/sim_demo" --task estop_press --tree "$SRC/trees/examples/adaptive_task.xml"
+expect sim_demo_task_not_here 2 'task walk_and_manipulate cannot run in this build' -- "$BIN/sim_demo" --task walk_and_manipulate
+expect sim_demo_task 0 '^-- SUCCESS .*estop latched$' -- "$BIN/sim_demo" --task estop_press --quiet
 
 echo "adaptive_cli_test: $passes passed, $failures failed"
 [ "$failures" = 0 ]
