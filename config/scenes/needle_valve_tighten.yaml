@@ -1,6 +1,6 @@
 # needle_valve_tighten (docs/tasks.md): the needle valve on a wall in front of the robot, its stem
-# pointing back at the robot, 6 rad open. The robot stands 0.65 m from the wall (the arm's mount
-# 0.5 m from the hub, 0.1 m nearer than in needle_valve.yaml), where both of the paper's grasps
+# pointing back at the robot, 6 rad open. The robot's base stands 0.82 m from the wall (the arm's
+# mount 0.5 m from the hub, 0.1 m nearer than in needle_valve.yaml), where both of the paper's grasps
 # reach it: head-on, and from the side, which needs the wrist outside the T-bar's end
 # (docs/tasks.md, "The high-torque side grasp").
 dt_s: 0.002
