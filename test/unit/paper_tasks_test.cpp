@@ -153,6 +153,10 @@ TEST(NeedleValve, TighteningTwistsLowTorqueUntilTheSeatThenHighTorqueFinishes)
   EXPECT_THAT(last_low->reason, HasSubstr("joint6 effort"));
   EXPECT_EQ(r.attempts.back().outcome, AttemptOutcome::TASK_COMPLETE);
   EXPECT_EQ(r.attempts.back().strategy, "high_torque");
+  // The baseline does the same here: the best order is also the Fallback's (the paper's finding).
+  const TaskRunResult baseline = runTask("needle_valve_tighten", treePath("needle_valve_tighten", true));
+  ASSERT_EQ(baseline.status, NodeStatus::SUCCESS) << baseline.story;
+  EXPECT_THAT(stretches(baseline.attempts), ElementsAre("low_torque", "high_torque")) << baseline.story;
 }
 
 TEST(NeedleValve, LooseningAdaptiveGoesLowHighLowAndTheBaselineStaysOnHigh)
@@ -190,4 +194,8 @@ TEST(NeedleValve, ASeedGivesTheSameRun)
   EXPECT_EQ(a.story, b.story);
   EXPECT_EQ(a.simulated_s, b.simulated_s);
   EXPECT_EQ(a.valve_rotation_from_closed_rad, b.valve_rotation_from_closed_rad);
+  // And the seed matters: another one draws other sensor noise, so the efforts the attempts end
+  // on differ (a seed that was ignored would pass the comparison above too).
+  const TaskRunResult c = runTask("needle_valve_loosen", treePath("needle_valve_loosen", false), 8);
+  EXPECT_NE(a.story, c.story);
 }
