@@ -13,9 +13,11 @@ namespace adaptive_bt
 /// Groot2 knows; and a <SubTree ID="..."> model per subtree used, whose ports are those of the
 /// document's own model for it (kept as written: their descriptions and defaults are the
 /// author's) plus one per remapped attribute not declared yet (input_port for a literal,
-/// inout_port for a {key}). Entries are sorted by ID, subtrees last. Throws LoadError (file,
-/// line) for an element that is neither a node type nor an element model, i.e. a node library
-/// that was not loaded.
+/// inout_port for a {key}). A node of one of the document's strategies (`<name>.<Local>` for a
+/// <Strategy name="name">, registered only when its task is instantiated) gets an Action model
+/// with the ports of its use, the same way. Entries: the factory's node types sorted by ID, then
+/// the strategies' nodes sorted by ID, then the subtrees. Throws LoadError (file, line) for an
+/// element that is none of these, i.e. a node library that was not loaded.
 XmlElement documentNodesModel(const NodeFactory& factory, const XmlElement& document);
 
 /// `text` with its <TreeNodesModel> element replaced by `model` (or, when it has none,
